@@ -30,10 +30,15 @@ impl Curve {
 
     /// The same curve with every y multiplied by `s`.
     pub fn scaled(&self, s: f64) -> Self {
+        self.stretched(1.0, s)
+    }
+
+    /// The curve with every x multiplied by `sx` and every y by `sy` (> 0).
+    pub fn stretched(&self, sx: f64, sy: f64) -> Self {
         Curve {
-            x: self.x.clone(),
-            y: self.y.iter().map(|v| v * s).collect(),
-            area: self.area.iter().map(|v| v * s).collect(),
+            x: self.x.iter().map(|v| v * sx).collect(),
+            y: self.y.iter().map(|v| v * sy).collect(),
+            area: self.area.iter().map(|v| v * sx * sy).collect(),
         }
     }
 

@@ -224,3 +224,40 @@ fn static_friction_holds_on_an_incline_and_releases_beyond_it() {
         "slid {moved} m, expected {expected}"
     );
 }
+
+/// A crushable-foam padding of a plateau stress: the column model makes the
+/// force plateau and the crush depth scale with the layer thickness
+/// (padding-and-restraints.md §2: F_t(δ) = (t/t0)·F_t0(δ·t0/t)). The ball
+/// stops where the work of the plateau, λ·F0·(δ − λ·δ_ramp/2), equals its
+/// kinetic energy (λ = t/t0).
+#[test]
+fn padding_thickness_scales_force_plateau_and_crush() {
+    const F0: f64 = 2000.0;
+    const RAMP: f64 = 0.002;
+    let foam = format!(
+        "[[characteristic]]\nname = \"skin\"\nstiffness = 1e9\n\
+         [[characteristic]]\nname = \"steel\"\nstiffness = 1e9\n\
+         [[characteristic]]\nname = \"foam\"\nloading = [[0.0, 0.0], [{RAMP}, {F0}], [0.04, {F0}], [0.045, 80000.0]]\nthickness = 0.05\n"
+    );
+    for t in [0.025, 0.05, 0.1] {
+        let lambda = t / 0.05;
+        let plane = format!(
+            "{PLANE}characteristic = \"steel\"\npadding = {{ characteristic = \"foam\", thickness = {t} }}\n"
+        );
+        let c = run(&drop_case(&foam, &plane, 0.0, 0.0));
+        let (peak, _) = peak_and_duration(&c);
+        // Plateau force: the rigid skin and steel add nothing (series with 1e9 N/m).
+        assert!(
+            (peak / (lambda * F0) - 1.0).abs() < 2e-3,
+            "t = {t}: plateau {peak} N vs {}",
+            lambda * F0
+        );
+        let z = col(&c, "ball_z (m)");
+        let crush = 0.1 - z.iter().copied().fold(f64::INFINITY, f64::min);
+        let expected = 0.5 * M * V * V / (lambda * F0) + 0.5 * lambda * RAMP;
+        assert!(
+            (crush / expected - 1.0).abs() < 1e-2,
+            "t = {t}: crush {crush} m vs {expected} m"
+        );
+    }
+}

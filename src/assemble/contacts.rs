@@ -279,8 +279,17 @@ fn surfaces(
                 &sf.file,
                 &field("padding.characteristic"),
             )?;
-            pad.loading = pad.loading.scaled(p.scale);
-            pad.unloading = pad.unloading.map(|u| u.scaled(p.scale));
+            // Thicker or thinner foam than the table's: deflections and
+            // forces scale with the thickness (column model).
+            let stretch = chars[&p.characteristic]
+                .1
+                .thickness
+                .map_or(1.0, |t0| p.thickness / t0);
+            pad.loading = pad.loading.stretched(stretch, stretch * p.scale);
+            pad.unloading = pad
+                .unloading
+                .map(|u| u.stretched(stretch, stretch * p.scale));
+            pad.max_deflection *= stretch;
             pad.bottom_out = Some(p.thickness);
             side = Some(match side {
                 Some(structure) => Side::from_law(&ContactLaw::series(&pad, &structure)),

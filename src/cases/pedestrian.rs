@@ -8,6 +8,7 @@
 //! writes exactly those files, so `injury-sim pedestrian` and `injury-sim run`
 //! give the same result.
 
+use super::padding::Padding;
 use std::fmt::Write as _;
 
 /// Standard gravity, m/s² (braking is given in g).
@@ -55,8 +56,11 @@ pub const SURFACES: [&str; 20] = [
     "canvas_roof_front",
     "canvas_roof_top",
 ];
-/// Thickness of the `eps_padding` layer `--padding` adds, m (front.toml).
+/// Default thickness of the `eps_padding` layer `--padding` adds, m
+/// (front.toml: the table is the 50 mm layer).
 pub const PADDING_THICKNESS_M: f64 = 0.05;
+/// The padding characteristic `--padding` uses (front.toml).
+pub const PADDING_CHARACTERISTIC: &str = "eps_padding";
 /// The `[[contact]]` groups of the head (cases/common/pedestrian_three_wheeler.toml).
 pub const HEAD_CONTACTS: [&str; 6] = [
     "head_shield",
@@ -90,8 +94,8 @@ pub struct PedestrianCase {
     pub braking_g: f64,
     /// Longest simulated time, s.
     pub duration_s: f64,
-    /// Surfaces given an `eps_padding` layer, with its force scale.
-    pub padding: Vec<(String, f64)>,
+    /// Surfaces given an `eps_padding` layer.
+    pub padding: Vec<Padding>,
 }
 
 impl PedestrianCase {
@@ -129,18 +133,8 @@ impl PedestrianCase {
         if !(d.is_finite() && d > 0.0 && d <= 2.0) {
             return Err(format!("--duration {d}: must be above 0 and at most 2 s"));
         }
-        for (surface, scale) in &self.padding {
-            if !SURFACES.contains(&surface.as_str()) {
-                return Err(format!(
-                    "--padding {surface}={scale}: unknown surface '{surface}' (surfaces: {})",
-                    SURFACES.join(", ")
-                ));
-            }
-            if !(scale.is_finite() && *scale > 0.0 && *scale <= 10.0) {
-                return Err(format!(
-                    "--padding {surface}={scale}: the scale must be above 0 and at most 10"
-                ));
-            }
+        for p in &self.padding {
+            p.check(&SURFACES)?;
         }
         Ok(())
     }
@@ -215,12 +209,8 @@ impl PedestrianCase {
             self.speed_kmh,
             self.braking_g
         );
-        for (surface, scale) in &self.padding {
-            let _ = writeln!(
-                t,
-                "\n[override.surface.{surface}]\n\
-                 padding = {{ characteristic = \"eps_padding\", thickness = {PADDING_THICKNESS_M}, scale = {scale} }}"
-            );
+        for p in &self.padding {
+            t.push_str(&p.to_override(PADDING_CHARACTERISTIC));
         }
         t
     }

@@ -3,7 +3,8 @@
 //! report to `reports/<case>/`.
 
 use clap::Args as ClapArgs;
-use injury_sim::cases::pedestrian::{PedestrianCase, Side};
+use injury_sim::cases::padding::Padding;
+use injury_sim::cases::pedestrian::{PedestrianCase, Side, PADDING_THICKNESS_M};
 use injury_sim::cases::pedestrian_report;
 use injury_sim::report;
 use std::path::PathBuf;
@@ -29,8 +30,9 @@ pub struct Args {
     /// Longest simulated time, s (the run ends earlier once the head has been clear of the vehicle for 20 ms).
     #[arg(long, default_value_t = injury_sim::cases::pedestrian::DEFAULT_DURATION_S, allow_hyphen_values = true)]
     duration: f64,
-    /// Add 50 mm EPS padding to a vehicle surface with this force scale, e.g. `windshield=1`.
-    #[arg(long, num_args = 1.., value_name = "SURFACE=SCALE")]
+    /// Add EPS padding to a vehicle surface with this force scale, 50 mm thick
+    /// unless a thickness in mm follows `@`, e.g. `windshield=1` or `roof_rail=0.8@30`.
+    #[arg(long, num_args = 1.., value_name = "SURFACE=SCALE[@MM]")]
     padding: Vec<String>,
     /// Output folder (default: reports/<case name>).
     #[arg(long)]
@@ -52,7 +54,7 @@ pub fn execute(args: Args) -> Result<(), String> {
         padding: args
             .padding
             .iter()
-            .map(|p| parse_padding(p))
+            .map(|p| Padding::parse(p, PADDING_THICKNESS_M))
             .collect::<Result<_, _>>()?,
     };
     case.check()?;
@@ -78,16 +80,6 @@ pub fn execute(args: Args) -> Result<(), String> {
         out.display()
     );
     Ok(())
-}
-
-fn parse_padding(p: &str) -> Result<(String, f64), String> {
-    let (s, v) = p
-        .split_once('=')
-        .ok_or_else(|| format!("--padding {p}: expected SURFACE=SCALE"))?;
-    let scale = v
-        .parse::<f64>()
-        .map_err(|_| format!("--padding {p}: '{v}' is not a number"))?;
-    Ok((s.to_string(), scale))
 }
 
 /// The folder holding `cases/common/...`: $INJURY_SIM_DATA, the working

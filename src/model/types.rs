@@ -126,6 +126,11 @@ pub struct Characteristic {
     /// Largest deflection the surface can take, m; deeper is a diverged run
     /// (default: the last loading-table deflection; none for a linear stiffness).
     pub max_deflection: Option<f64>,
+    /// Foam thickness the table describes, m (padding characteristics). A
+    /// padding layer of thickness t scales its deflections and forces by
+    /// t / thickness: the column model of a crushable foam under a curved
+    /// body, F_t(δ) = (t/t0)·F_t0(δ·t0/t) (padding-and-restraints.md §2).
+    pub thickness: Option<f64>,
     #[serde(skip)]
     pub file: PathBuf,
 }

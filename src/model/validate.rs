@@ -108,6 +108,9 @@ fn characteristic(c: &Characteristic) -> Result<(), ModelError> {
     if let Some(d) = c.max_deflection {
         positive(&c.file, &f("max_deflection"), d)?;
     }
+    if let Some(t) = c.thickness {
+        positive(&c.file, &f("thickness"), t)?;
+    }
     Ok(())
 }
 
