@@ -6,3 +6,4 @@ pub mod padding;
 pub mod pedestrian;
 pub mod pedestrian_report;
 pub mod pedestrian_results;
+pub mod results;

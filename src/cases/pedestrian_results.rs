@@ -4,29 +4,16 @@
 //! dummy-and-pedestrian-data.md §3.5, KERRIGAN-2003 and LLMS).
 
 use super::pedestrian::G;
+use super::results::{force, peak, rated, Row, Table};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
 use crate::criteria::rating::Band;
 use crate::criteria::tibia::{tibia_index, HYBRID3_50M};
 use crate::criteria::{hic, Hic};
-use crate::signal::{Cfc, CfcFilter, Signal};
+use crate::signal::{Cfc, Signal};
 use crate::simulate::Channels;
 
 /// Contact force above which a contact counts as touching, N.
 pub const TOUCH_N: f64 = 10.0;
-
-/// One line of the summary.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Row {
-    pub criterion: String,
-    pub value: f64,
-    pub unit: &'static str,
-    /// Time of the value, s (None when it has none).
-    pub time: Option<f64>,
-    /// Limit and where it comes from.
-    pub limit: Option<(f64, &'static str)>,
-    /// Colour band or "met"/"exceeded"; text for the non-numeric rows.
-    pub rating: String,
-}
 
 /// First touch of one `[[contact]]` group: (group name, time s).
 pub type Event = (String, f64);
@@ -49,72 +36,6 @@ pub struct Results {
     pub knee_shear_mm: Vec<Signal>,
 }
 
-/// Channel table access by sensor column name (the header without its unit).
-struct Table<'a>(&'a Channels);
-
-impl Table<'_> {
-    fn signal(&self, name: &str) -> Result<Signal, String> {
-        let k = self
-            .0
-            .names
-            .iter()
-            .position(|n| n.split(" (").next() == Some(name))
-            .ok_or_else(|| format!("channel '{name}' is missing"))?;
-        let rows = &self.0.rows;
-        let dt = match rows.as_slice() {
-            [a, b, ..] => b[0] - a[0],
-            _ => return Err("fewer than two samples".into()),
-        };
-        Ok(Signal::new(
-            rows[0][0],
-            dt,
-            rows.iter().map(|r| r[k]).collect(),
-        ))
-    }
-    fn filtered(&self, name: &str, cfc: Cfc) -> Result<Signal, String> {
-        CfcFilter::new(cfc)
-            .apply(&self.signal(name)?)
-            .map_err(|e| format!("{name}: {e}"))
-    }
-    fn groups(&self) -> Vec<String> {
-        self.0
-            .names
-            .iter()
-            .filter_map(|n| n.strip_suffix("_f (N)"))
-            .filter(|n| !n.ends_with("_road"))
-            .map(str::to_string)
-            .collect()
-    }
-}
-
-fn peak(s: &Signal, f: impl Fn(f64) -> f64) -> (f64, f64) {
-    s.values
-        .iter()
-        .enumerate()
-        .map(|(k, &v)| (f(v), s.time(k)))
-        .fold(
-            (f64::NEG_INFINITY, 0.0),
-            |a, b| if b.0 > a.0 { b } else { a },
-        )
-}
-
-fn rated(
-    criterion: String,
-    (value, t): (f64, f64),
-    unit: &'static str,
-    limit: (f64, &'static str),
-) -> Row {
-    let rating = if value <= limit.0 { "met" } else { "exceeded" };
-    Row {
-        criterion,
-        value,
-        unit,
-        time: Some(t),
-        limit: Some(limit),
-        rating: rating.into(),
-    }
-}
-
 /// Computes the results; `vehicle_speed(t)` is the vehicle's x velocity, m/s.
 pub fn evaluate(
     channels: &Channels,
@@ -127,7 +48,7 @@ pub fn evaluate(
     let hic15 = hic(&head_g, HIC15_WINDOW).map_err(|e| format!("HIC15: {e}"))?;
     let hic36 = hic(&head_g, HIC36_WINDOW).map_err(|e| format!("HIC36: {e}"))?;
     let mut events = Vec::new();
-    for name in t.groups() {
+    for name in t.groups().into_iter().filter(|n| !n.ends_with("_road")) {
         let f = t.signal(&format!("{name}_f"))?;
         if let Some(k) = f.values.iter().position(|&v| v > TOUCH_N) {
             events.push((name, f.time(k)));
@@ -275,12 +196,6 @@ pub fn evaluate(
         knee_bending_deg,
         knee_shear_mm,
     })
-}
-
-/// Resultant force of a load cell (CFC 600), N.
-fn force(t: &Table, cell: &str) -> Result<Signal, String> {
-    let c = |a: &str| t.filtered(&format!("{cell}_{a}"), Cfc::C600);
-    Signal::resultant(&[c("fx")?, c("fy")?, c("fz")?]).map_err(|e| e.to_string())
 }
 
 /// Resultant of all pelvis contact forces, N (unfiltered: a contact force).

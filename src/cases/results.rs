@@ -1,0 +1,95 @@
+//! What every case report shares: a summary row, channel access by sensor
+//! name, peaks and limit checks.
+
+use crate::signal::{Cfc, CfcFilter, Signal};
+use crate::simulate::Channels;
+
+/// One line of the summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    pub criterion: String,
+    pub value: f64,
+    pub unit: &'static str,
+    /// Time of the value, s (None when it has none).
+    pub time: Option<f64>,
+    /// Limit and where it comes from.
+    pub limit: Option<(f64, &'static str)>,
+    /// Colour band or "met"/"exceeded"; text for the non-numeric rows.
+    pub rating: String,
+}
+
+/// Channel table access by sensor column name (the header without its unit).
+pub struct Table<'a>(pub &'a Channels);
+
+impl Table<'_> {
+    /// The channel `name` (its header without the unit) as a signal.
+    pub fn signal(&self, name: &str) -> Result<Signal, String> {
+        let k = self
+            .0
+            .names
+            .iter()
+            .position(|n| n.split(" (").next() == Some(name))
+            .ok_or_else(|| format!("channel '{name}' is missing"))?;
+        let rows = &self.0.rows;
+        let dt = match rows.as_slice() {
+            [a, b, ..] => b[0] - a[0],
+            _ => return Err("fewer than two samples".into()),
+        };
+        Ok(Signal::new(
+            rows[0][0],
+            dt,
+            rows.iter().map(|r| r[k]).collect(),
+        ))
+    }
+    /// The channel filtered with the SAE J211 class `cfc`.
+    pub fn filtered(&self, name: &str, cfc: Cfc) -> Result<Signal, String> {
+        CfcFilter::new(cfc)
+            .apply(&self.signal(name)?)
+            .map_err(|e| format!("{name}: {e}"))
+    }
+    /// Names of the contact-force sensors (columns `<name>_f (N)`).
+    pub fn groups(&self) -> Vec<String> {
+        self.0
+            .names
+            .iter()
+            .filter_map(|n| n.strip_suffix("_f (N)"))
+            .map(str::to_string)
+            .collect()
+    }
+}
+
+/// Largest f(value) of `s` and its time: (value, t).
+pub fn peak(s: &Signal, f: impl Fn(f64) -> f64) -> (f64, f64) {
+    s.values
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| (f(v), s.time(k)))
+        .fold(
+            (f64::NEG_INFINITY, 0.0),
+            |a, b| if b.0 > a.0 { b } else { a },
+        )
+}
+
+/// A row judged against `limit`: "met" or "exceeded".
+pub fn rated(
+    criterion: String,
+    (value, t): (f64, f64),
+    unit: &'static str,
+    limit: (f64, &'static str),
+) -> Row {
+    let rating = if value <= limit.0 { "met" } else { "exceeded" };
+    Row {
+        criterion,
+        value,
+        unit,
+        time: Some(t),
+        limit: Some(limit),
+        rating: rating.into(),
+    }
+}
+
+/// Resultant force of a load cell (CFC 600), N.
+pub fn force(t: &Table, cell: &str) -> Result<Signal, String> {
+    let c = |a: &str| t.filtered(&format!("{cell}_{a}"), Cfc::C600);
+    Signal::resultant(&[c("fx")?, c("fy")?, c("fz")?]).map_err(|e| e.to_string())
+}
