@@ -3,28 +3,17 @@
 
 use crate::cases::pedestrian::{PedestrianCase, G};
 use crate::cases::pedestrian_results::{evaluate, Results};
+use crate::cases::plots::{head_plot, times};
+use crate::cases::results::Row;
+use crate::cases::run::run_case;
 use crate::report::{self, Plot, SummaryRow};
 use crate::signal::Signal;
-use crate::{assemble, model, simulate};
 use std::path::Path;
 
 /// Summary rows: every criterion (limit source in the note), then the first
 /// contact of each body region with each vehicle surface.
 pub fn summary_rows(r: &Results) -> Vec<SummaryRow> {
-    let mut rows: Vec<SummaryRow> = r
-        .rows
-        .iter()
-        .map(|row| {
-            let mut s = SummaryRow::new(&row.criterion, row.value, row.unit).rating(&row.rating);
-            if let Some((l, source)) = row.limit {
-                s = s.limit(l).note(source);
-            }
-            match row.time {
-                Some(t) => s.time(t),
-                None => s,
-            }
-        })
-        .collect();
+    let mut rows: Vec<SummaryRow> = r.rows.iter().map(Row::summary).collect();
     for (group, t) in &r.events {
         rows.push(
             SummaryRow::new(&format!("first contact {group}"), *t, "s")
@@ -33,10 +22,6 @@ pub fn summary_rows(r: &Results) -> Vec<SummaryRow> {
         );
     }
     rows
-}
-
-fn times(s: &Signal) -> Vec<f64> {
-    (0..s.len()).map(|k| s.time(k)).collect()
 }
 
 fn pair(title: &str, y: &str, s: &[Signal], limit: Option<(&str, f64)>) -> Plot {
@@ -53,23 +38,7 @@ fn pair(title: &str, y: &str, s: &[Signal], limit: Option<(&str, f64)>) -> Plot 
 /// Writes head_acceleration.png, leg_forces.png and knee.png into `out`.
 pub fn write_plots(out: &Path, name: &str, r: &Results) -> Result<(), String> {
     let e = |e: report::ReportError| e.to_string();
-    let head = Plot::new(
-        &format!("{name}: head resultant acceleration (CFC 1000)"),
-        "time (s)",
-        "acceleration (g)",
-    )
-    .series("head CG", &times(&r.head_g), &r.head_g.values)
-    .shade(
-        &format!("HIC15 window ({:.0})", r.hic15.value),
-        r.hic15.t1,
-        r.hic15.t2,
-    )
-    .shade(
-        &format!("HIC36 window ({:.0})", r.hic36.value),
-        r.hic36.t1,
-        r.hic36.t2,
-    )
-    .limit("80 g (3 ms limit, Euro NCAP)", 80.0);
+    let head = head_plot(name, &r.head_g, &r.hic15, &r.hic36);
     report::write_png(&out.join("head_acceleration.png"), &head).map_err(e)?;
     let legs = [
         pair(
@@ -116,40 +85,12 @@ pub struct Report {
 /// `out`: case.toml, channels.csv, summary.csv, the plots and kinematics.png.
 /// A run that fails part-way still writes the channels it computed.
 pub fn run_and_report(case: &PedestrianCase, common: &Path, out: &Path) -> Result<Report, String> {
-    let case_path = out.join("case.toml");
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
-    report::write_atomically(
-        &case_path,
-        case.to_toml(&common.to_string_lossy()).as_bytes(),
-    )
-    .map_err(|e| format!("{}: cannot write: {e}", case_path.display()))?;
-    let loaded = model::load_case(&case_path).map_err(|e| e.to_string())?;
-    let system = assemble::assemble(&loaded).map_err(|e| e.to_string())?;
-    let mut recorder = report::SnapshotRecorder::new(&system.contact, report::SNAPSHOT_INTERVAL);
-    let channels_path = out.join("channels.csv");
-    let write_channels = |c: &simulate::Channels| {
-        report::write_channels(&channels_path, c)
-            .map_err(|e| format!("{}: cannot write: {e}", channels_path.display()))
-    };
-    let channels = match simulate::run_with(&system, &mut recorder) {
-        Ok(c) => c,
-        Err(failure) => {
-            write_channels(&failure.channels)?;
-            return Err(format!(
-                "{}: {failure}; the channels up to then are in {}",
-                case_path.display(),
-                channels_path.display()
-            ));
-        }
-    };
-    write_channels(&channels)?;
+    let title = format!("{}: kinematics", case.name());
+    let channels = run_case(&case.to_toml(&common.to_string_lossy()), out, Some(&title))?;
     let (v0, a) = (case.speed_kmh / 3.6, case.braking_g * G);
     let results = evaluate(&channels, |t| (v0 - a * t).max(0.0))?;
     let rows = summary_rows(&results);
     report::write_summary_csv(&out.join("summary.csv"), &rows).map_err(|e| e.to_string())?;
     write_plots(out, &case.name(), &results)?;
-    let title = format!("{}: kinematics", case.name());
-    report::write_kinematics_png(&out.join("kinematics.png"), recorder.snapshots(), &title)
-        .map_err(|e| e.to_string())?;
     Ok(Report { rows, results })
 }

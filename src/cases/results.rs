@@ -1,6 +1,7 @@
 //! What every case report shares: a summary row, channel access by sensor
 //! name, peaks and limit checks.
 
+use crate::report::SummaryRow;
 use crate::signal::{Cfc, CfcFilter, Signal};
 use crate::simulate::Channels;
 
@@ -16,6 +17,20 @@ pub struct Row {
     pub limit: Option<(f64, &'static str)>,
     /// Colour band or "met"/"exceeded"; text for the non-numeric rows.
     pub rating: String,
+}
+
+impl Row {
+    /// The row as a line of summary.csv and the terminal table.
+    pub fn summary(&self) -> SummaryRow {
+        let mut s = SummaryRow::new(&self.criterion, self.value, self.unit).rating(&self.rating);
+        if let Some((l, source)) = self.limit {
+            s = s.limit(l).note(source);
+        }
+        match self.time {
+            Some(t) => s.time(t),
+            None => s,
+        }
+    }
 }
 
 /// Channel table access by sensor column name (the header without its unit).

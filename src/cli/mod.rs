@@ -2,6 +2,8 @@
 
 pub mod certify;
 pub mod criteria;
+pub mod data_root;
+pub mod occupant;
 pub mod pedestrian;
 pub mod run;
 
@@ -23,6 +25,8 @@ enum Command {
     Criteria(criteria::Args),
     /// Three-wheeler front striking the standing 50th pedestrian; writes reports/<case>/.
     Pedestrian(pedestrian::Args),
+    /// Three-wheeler rigid-wall crash with a seated Hybrid III 50th; writes reports/<case>/.
+    Occupant(occupant::Args),
     /// Run the Part 572 Hybrid III certification tests and judge them.
     Certify(certify::Args),
 }
@@ -33,6 +37,7 @@ pub fn execute(cli: Cli) -> Result<(), String> {
         Command::Run(args) => run::execute(args),
         Command::Criteria(args) => criteria::execute(args),
         Command::Pedestrian(args) => pedestrian::execute(args),
+        Command::Occupant(args) => occupant::execute(args),
         Command::Certify(args) => certify::execute(args),
     }
 }

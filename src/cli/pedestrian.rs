@@ -2,6 +2,7 @@
 //! front striking the standing 50th pedestrian; writes the case file and the
 //! report to `reports/<case>/`.
 
+use super::data_root::data_root;
 use clap::Args as ClapArgs;
 use injury_sim::cases::padding::Padding;
 use injury_sim::cases::pedestrian::{PedestrianCase, Side, PADDING_THICKNESS_M};
@@ -58,7 +59,7 @@ pub fn execute(args: Args) -> Result<(), String> {
             .collect::<Result<_, _>>()?,
     };
     case.check()?;
-    let common = data_root()?.join(COMMON);
+    let common = data_root(COMMON)?.join(COMMON);
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));
@@ -80,22 +81,4 @@ pub fn execute(args: Args) -> Result<(), String> {
         out.display()
     );
     Ok(())
-}
-
-/// The folder holding `cases/common/...`: $INJURY_SIM_DATA, the working
-/// directory, or the source tree this binary was built from.
-fn data_root() -> Result<PathBuf, String> {
-    let candidates = [
-        std::env::var_os("INJURY_SIM_DATA").map(PathBuf::from),
-        Some(PathBuf::from(".")),
-        Some(PathBuf::from(env!("CARGO_MANIFEST_DIR"))),
-    ];
-    for c in candidates.into_iter().flatten() {
-        if c.join(COMMON).is_file() {
-            return std::path::absolute(&c).map_err(|e| e.to_string());
-        }
-    }
-    Err(format!(
-        "cannot find {COMMON}: run from the injury-sim folder or set INJURY_SIM_DATA"
-    ))
 }

@@ -129,6 +129,11 @@ impl ChannelTable {
             })
     }
 
+    /// Raw values of the column `name` selects, one per time sample.
+    pub fn values(&self, name: &str) -> Result<&[f64], SignalError> {
+        Ok(&self.columns[self.find(name)?])
+    }
+
     /// Full header of the column `name` selects.
     pub fn header(&self, name: &str) -> Result<&str, SignalError> {
         Ok(&self.headers[self.find(name)?])

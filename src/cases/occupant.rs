@@ -1,0 +1,337 @@
+//! Occupant rigid-wall cases: the three-wheeler hits a rigid wall and the
+//! seated Hybrid III 50th (driver or one of the rear passengers) is thrown
+//! into the interior, unbelted or in a retrofitted lap or lap + shoulder belt
+//! (seed-paper-data.md §5). The run is in the vehicle frame: the crash pulse
+//! is a uniform inertial field (DESIGN.md §5).
+//!
+//! An [`OccupantCase`] is the template of the case files
+//! `cases/occupant_<seat>_<belt>_30.toml`: [`OccupantCase::to_toml`] writes
+//! exactly those files, so `injury-sim occupant` and `injury-sim run` give
+//! the same result.
+
+use super::padding::Padding;
+use super::pedestrian::MAX_SPEED_KMH;
+use crate::signal::units::{infer_unit, scale, Quantity, STANDARD_GRAVITY};
+use crate::signal::ChannelTable;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Default pulse duration, s: half-sine over 0.10 s (seed-paper-data.md §5:
+/// the paper's "1.5 s" is read as a slipped decimal; ≈ 0.4 m of crush).
+pub const DEFAULT_PULSE_DURATION_S: f64 = 0.10;
+/// Pulse durations accepted, s: the sweep range of seed-paper-data.md §5
+/// (0.06–0.15 s) with a margin.
+pub const PULSE_DURATION_RANGE_S: (f64, f64) = (0.02, 0.5);
+/// Default simulated time, s (seed-paper-data.md §5: "simulate ≥ 0.2 s").
+pub const DEFAULT_DURATION_S: f64 = 0.2;
+/// Integration step, s.
+pub const TIME_STEP: f64 = 2e-5;
+/// A measured pulse may differ from `--speed` by this fraction of Δv.
+pub const SPEED_TOLERANCE: f64 = 0.05;
+/// The padding characteristic `--padding` uses (interior.toml).
+pub const PADDING_CHARACTERISTIC: &str = "interior_padding";
+/// Default thickness of that layer, m (interior.toml: the table's thickness).
+pub const PADDING_THICKNESS_M: f64 = 0.05;
+/// Interior surfaces; `--padding` takes these names (interior.toml).
+pub const SURFACES: [&str; 0] = [];
+
+/// Where the occupant sits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Seat {
+    Driver,
+    PassengerLeft,
+    PassengerCentre,
+    PassengerRight,
+}
+
+impl Seat {
+    /// All seats, in the order the case files list them.
+    pub const ALL: [Seat; 4] = [
+        Seat::Driver,
+        Seat::PassengerLeft,
+        Seat::PassengerCentre,
+        Seat::PassengerRight,
+    ];
+
+    /// The command-line name, e.g. `passenger-left`.
+    pub fn arg(self) -> &'static str {
+        match self {
+            Seat::Driver => "driver",
+            Seat::PassengerLeft => "passenger-left",
+            Seat::PassengerCentre => "passenger-centre",
+            Seat::PassengerRight => "passenger-right",
+        }
+    }
+
+    /// The name in file names, e.g. `passenger_left`.
+    pub fn file_name(self) -> String {
+        self.arg().replace('-', "_")
+    }
+
+    /// Parses a command-line name.
+    pub fn parse(s: &str) -> Result<Seat, String> {
+        Seat::ALL.into_iter().find(|x| x.arg() == s).ok_or_else(|| {
+            let names: Vec<&str> = Seat::ALL.iter().map(|x| x.arg()).collect();
+            format!("--seat {s}: unknown seat (seats: {})", names.join(", "))
+        })
+    }
+}
+
+/// The belt the occupant wears.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Belt {
+    None,
+    /// 2-point lap belt.
+    Lap,
+    /// 3-point lap and diagonal shoulder belt.
+    LapShoulder,
+}
+
+impl Belt {
+    /// All variants, in the order the case files list them.
+    pub const ALL: [Belt; 3] = [Belt::None, Belt::Lap, Belt::LapShoulder];
+
+    /// The command-line name, e.g. `lap-shoulder`.
+    pub fn arg(self) -> &'static str {
+        match self {
+            Belt::None => "none",
+            Belt::Lap => "lap",
+            Belt::LapShoulder => "lap-shoulder",
+        }
+    }
+
+    /// Parses a command-line name.
+    pub fn parse(s: &str) -> Result<Belt, String> {
+        Belt::ALL.into_iter().find(|x| x.arg() == s).ok_or_else(|| {
+            let names: Vec<&str> = Belt::ALL.iter().map(|x| x.arg()).collect();
+            format!("--belt {s}: unknown belt (belts: {})", names.join(", "))
+        })
+    }
+}
+
+/// The vehicle's deceleration in the crash.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CrashPulse {
+    /// Half-sine removing the whole impact speed (a rigid wall, no rebound)
+    /// over `duration_s`.
+    HalfSine { duration_s: f64 },
+    /// A measured vehicle x acceleration: rows [t (s), ax (m/s²)] read from
+    /// `source`.
+    Measured {
+        source: PathBuf,
+        rows: Vec<[f64; 2]>,
+    },
+}
+
+impl CrashPulse {
+    /// Reads a measured pulse from a CSV: the first column is time in s, the
+    /// next the vehicle's x acceleration in g or m/s² (from its header unit,
+    /// e.g. `ax (g)` or `accel_x_g`; negative in a frontal crash, SAE J211).
+    /// Time must increase strictly; the error names the file, line and value.
+    pub fn read_csv(path: &Path) -> Result<CrashPulse, String> {
+        let table = ChannelTable::read(path, None).map_err(|e| e.to_string())?;
+        let header = table.headers().get(1).ok_or_else(|| {
+            format!(
+                "{}: a pulse file needs a time column and an acceleration column",
+                path.display()
+            )
+        })?;
+        let unit = infer_unit(header).ok_or_else(|| {
+            format!(
+                "{}: column '{header}': no unit; write it as 'ax (g)' or 'ax (m/s2)'",
+                path.display()
+            )
+        })?;
+        let to_g = scale(
+            &unit,
+            Quantity::Acceleration,
+            &path.display().to_string(),
+            header,
+        )
+        .map_err(|e| e.to_string())?;
+        let values = table.values(header).map_err(|e| e.to_string())?;
+        let rows = table
+            .time()
+            .iter()
+            .zip(values)
+            .map(|(&t, &a)| [t, a * to_g * STANDARD_GRAVITY])
+            .collect();
+        Ok(CrashPulse::Measured {
+            source: path.to_path_buf(),
+            rows,
+        })
+    }
+
+    /// Velocity the pulse removes, m/s (positive for a frontal deceleration).
+    pub fn delta_v(&self, speed_ms: f64) -> f64 {
+        match self {
+            CrashPulse::HalfSine { .. } => speed_ms,
+            CrashPulse::Measured { rows, .. } => -rows
+                .windows(2)
+                .map(|w| 0.5 * (w[0][1] + w[1][1]) * (w[1][0] - w[0][0]))
+                .sum::<f64>(),
+        }
+    }
+}
+
+/// One occupant rigid-wall impact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupantCase {
+    /// Impact speed, km/h.
+    pub speed_kmh: f64,
+    pub seat: Seat,
+    pub belt: Belt,
+    pub pulse: CrashPulse,
+    /// Interior surfaces given an `interior_padding` layer.
+    pub padding: Vec<Padding>,
+    /// Simulated time, s.
+    pub duration_s: f64,
+}
+
+impl OccupantCase {
+    /// The standard case: half-sine pulse of the default duration, no padding.
+    pub fn new(speed_kmh: f64, seat: Seat, belt: Belt) -> Self {
+        OccupantCase {
+            speed_kmh,
+            seat,
+            belt,
+            pulse: CrashPulse::HalfSine {
+                duration_s: DEFAULT_PULSE_DURATION_S,
+            },
+            padding: Vec::new(),
+            duration_s: DEFAULT_DURATION_S,
+        }
+    }
+
+    /// Checks the numbers; the error is one line naming the argument.
+    pub fn check(&self) -> Result<(), String> {
+        let s = self.speed_kmh;
+        if !(s.is_finite() && s > 0.0 && s <= MAX_SPEED_KMH) {
+            return Err(format!(
+                "--speed {s}: must be above 0 and at most {MAX_SPEED_KMH} km/h (the three-wheeler's top speed is 55 km/h)"
+            ));
+        }
+        match &self.pulse {
+            CrashPulse::HalfSine { duration_s: t } => {
+                let (lo, hi) = PULSE_DURATION_RANGE_S;
+                if !(t.is_finite() && *t >= lo && *t <= hi) {
+                    return Err(format!(
+                        "--pulse-duration {t}: must be between {lo} and {hi} s (seed-paper-data.md §5 sweeps 0.06–0.15 s)"
+                    ));
+                }
+            }
+            CrashPulse::Measured { source, .. } => {
+                let (dv, v) = (self.pulse.delta_v(s / 3.6), s / 3.6);
+                if (dv - v).abs() > SPEED_TOLERANCE * v {
+                    return Err(format!(
+                        "--pulse {}: the pulse removes {:.1} km/h but --speed is {s} km/h (a frontal pulse is negative x acceleration)",
+                        source.display(),
+                        dv * 3.6
+                    ));
+                }
+            }
+        }
+        let d = self.duration_s;
+        if !(d.is_finite() && d > 0.0 && d <= 1.0) {
+            return Err(format!("--duration {d}: must be above 0 and at most 1 s"));
+        }
+        for p in &self.padding {
+            p.check(&SURFACES)?;
+        }
+        Ok(())
+    }
+
+    /// Report folder and case name, e.g. `occupant_driver_lap_shoulder_30`;
+    /// variants of the standard cases add what differs.
+    pub fn name(&self) -> String {
+        let mut n = format!(
+            "occupant_{}_{}_{}",
+            self.seat.file_name(),
+            self.belt.arg().replace('-', "_"),
+            self.speed_kmh
+        );
+        match &self.pulse {
+            CrashPulse::HalfSine { duration_s } if *duration_s != DEFAULT_PULSE_DURATION_S => {
+                let _ = write!(n, "_pulse{duration_s}s");
+            }
+            CrashPulse::HalfSine { .. } => {}
+            CrashPulse::Measured { .. } => n.push_str("_measured_pulse"),
+        }
+        if self.duration_s != DEFAULT_DURATION_S {
+            let _ = write!(n, "_{}s", self.duration_s);
+        }
+        if !self.padding.is_empty() {
+            n.push_str("_padded");
+        }
+        n
+    }
+
+    /// The data files the case includes, relative to the data root: the seat
+    /// (dummy, interior and contacts) and the belt.
+    pub fn includes(&self) -> Vec<String> {
+        let seat = self.seat.file_name();
+        let mut files = vec![format!("cases/common/seat_{seat}.toml")];
+        match self.belt {
+            Belt::None => {}
+            Belt::Lap => files.push(format!(
+                "vehicle_geometry/three_wheeler/belts/{seat}_lap.toml"
+            )),
+            Belt::LapShoulder => files.push(format!(
+                "vehicle_geometry/three_wheeler/belts/{seat}_lap_shoulder.toml"
+            )),
+        }
+        files
+    }
+
+    /// The case file. `root` is the data root (the folder holding `cases/`
+    /// and `vehicle_geometry/`) as the case file will see it.
+    pub fn to_toml(&self, root: &str) -> String {
+        let v = self.speed_kmh / 3.6;
+        let mut t = String::new();
+        let _ = writeln!(
+            t,
+            "# Occupant rigid-wall impact: three-wheeler at {} km/h, Hybrid III 50th in the\n\
+             # {} seat, belt: {} (seed-paper-data.md §5). Written by `injury-sim occupant`\n\
+             # (src/cases/occupant.rs); `injury-sim run` on this file gives the same result.\n",
+            self.speed_kmh,
+            self.seat.arg(),
+            self.belt.arg()
+        );
+        let includes: Vec<String> = self
+            .includes()
+            .iter()
+            .map(|f| format!("\"{root}/{f}\""))
+            .collect();
+        let _ = writeln!(t, "include = [{}]\n", includes.join(", "));
+        let _ = writeln!(
+            t,
+            "[simulation]\nend_time = {:?}\ntime_step = {TIME_STEP:?}\n",
+            self.duration_s
+        );
+        match &self.pulse {
+            CrashPulse::HalfSine { duration_s } => {
+                let _ = writeln!(
+                    t,
+                    "[pulse]  # rigid wall, no rebound: the vehicle loses {} km/h\n\
+                     shape = \"half_sine\"\ndelta_v = [{:?}, 0.0, 0.0]\nduration = {duration_s:?}",
+                    self.speed_kmh, -v
+                );
+            }
+            CrashPulse::Measured { source, rows } => {
+                let _ = writeln!(
+                    t,
+                    "[pulse]  # measured, from {}\nshape = \"table\"\ntable = [",
+                    source.display()
+                );
+                for [time, a] in rows {
+                    let _ = writeln!(t, "  [{time:?}, {a:?}, 0.0, 0.0],");
+                }
+                t.push_str("]\n");
+            }
+        }
+        for p in &self.padding {
+            t.push_str(&p.to_override(PADDING_CHARACTERISTIC));
+        }
+        t
+    }
+}

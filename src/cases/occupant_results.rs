@@ -1,0 +1,284 @@
+//! Injury results of an occupant run, each with its limit and rating: head
+//! (HIC15, HIC36, 3 ms), chest (3 ms, deflection), neck (Nij, axial forces),
+//! femur (peak, Euro NCAP corridor), knee contact forces, tibia index and
+//! belt forces, plus the head's forward excursion. Limits: FMVSS 208 and the
+//! Euro NCAP sliding scales (injury-criteria.md §§4–10, src/criteria).
+
+use super::results::{peak, rated, Row, Table};
+use crate::criteria::exceedance::{level_held_for, DurationMode};
+use crate::criteria::femur::{euro_ncap_corridor, femur, FMVSS208_FEMUR_LIMIT};
+use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
+use crate::criteria::neck::{
+    neck_axial_peaks, nij, FMVSS208_NECK_COMPRESSION, FMVSS208_NECK_TENSION,
+    HYBRID3_50M as NIJ_HYBRID3_50M, HYBRID3_CONDYLE_OFFSET,
+};
+use crate::criteria::rating::{self, Band, PerformanceLimits};
+use crate::criteria::tibia::{tibia_index, HYBRID3_50M};
+use crate::criteria::{clip, hic, Hic};
+use crate::signal::{Cfc, Signal};
+use crate::simulate::Channels;
+
+/// Standard gravity, m/s² (accelerations are reported in g).
+const G: f64 = crate::signal::units::STANDARD_GRAVITY;
+/// Webbing breaking strength, Type 1 belt assembly, N (FMVSS 209;
+/// padding-and-restraints.md §5.1): the reference for belt loads.
+pub const WEBBING_BREAKING_N: f64 = 26_689.0;
+/// Exceedance durations of the femur force–duration curve, s.
+const CORRIDOR_DURATIONS_MS: [f64; 11] = [0., 1., 2., 3., 4., 5., 6., 8., 10., 15., 20.];
+
+/// What the report shows of an occupant run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Results {
+    pub rows: Vec<Row>,
+    /// Head resultant acceleration, CFC 1000, g.
+    pub head_g: Signal,
+    pub hic15: Hic,
+    pub hic36: Hic,
+    /// Chest (spine) resultant acceleration, CFC 180, g.
+    pub chest_g: Signal,
+    /// Chest deflection, CFC 180, mm (positive in compression).
+    pub chest_deflection_mm: Signal,
+    /// Upper-neck Fz (tension positive) and Fx, CFC 600, kN.
+    pub neck_kn: [Signal; 2],
+    /// Femur axial compression [left, right], CFC 600, kN (positive).
+    pub femur_kn: [Signal; 2],
+    /// Femur force–duration curves [left, right]: (duration ms, force kN held that long).
+    pub femur_duration_curves: [Vec<(f64, f64)>; 2],
+    /// Knee contact force with the interior [left, right], kN.
+    pub knee_kn: [Signal; 2],
+    /// Belt segment forces: (segment label, kN).
+    pub belt_kn: Vec<(String, Signal)>,
+    /// Largest forward (vehicle x) travel of the head CG from its start, m.
+    pub head_excursion_m: f64,
+}
+
+fn scored(
+    criterion: &str,
+    (value, t): (f64, f64),
+    unit: &'static str,
+    limit: (f64, &'static str),
+    scale: &PerformanceLimits,
+) -> Row {
+    let points = scale.points(value, 4.0);
+    Row {
+        criterion: criterion.into(),
+        value,
+        unit,
+        time: Some(t),
+        limit: Some(limit),
+        rating: format!(
+            "{} ({points:.2}/4 pts Euro NCAP)",
+            Band::from_points(points, 4.0).name()
+        ),
+    }
+}
+
+fn info(criterion: &str, (value, t): (f64, f64), unit: &'static str, note: &str) -> Row {
+    Row {
+        criterion: criterion.into(),
+        value,
+        unit,
+        time: Some(t),
+        limit: None,
+        rating: note.into(),
+    }
+}
+
+fn err(what: &str) -> impl Fn(crate::criteria::CriteriaError) -> String + '_ {
+    move |e| format!("{what}: {e}")
+}
+
+/// Computes the results from the channels of a run.
+pub fn evaluate(channels: &Channels) -> Result<Results, String> {
+    let t = Table(channels);
+    let accel = |name: &str, cfc: Cfc| -> Result<Signal, String> {
+        let c = |a: &str| Ok::<_, String>(t.filtered(&format!("{name}_{a}"), cfc)?.map(|v| v / G));
+        Signal::resultant(&[c("ax")?, c("ay")?, c("az")?]).map_err(|e| e.to_string())
+    };
+    let mut rows = Vec::new();
+
+    let head_g = accel("head", Cfc::C1000)?;
+    let hic15 = hic(&head_g, HIC15_WINDOW).map_err(err("HIC15"))?;
+    let hic36 = hic(&head_g, HIC36_WINDOW).map_err(err("HIC36"))?;
+    rows.push(scored(
+        "HIC15",
+        (hic15.value, hic15.t1),
+        "",
+        (700.0, "FMVSS 208 S6.2(b); Euro NCAP 500/700"),
+        &rating::HEAD_HIC15,
+    ));
+    rows.push(rated(
+        "HIC36".into(),
+        (hic36.value, hic36.t1),
+        "",
+        (1000.0, "FMVSS 208 S6.2(a); tolerable HIC of the seed study"),
+    ));
+    let head_3ms = clip(&head_g, 0.003, DurationMode::Continuous).map_err(err("head 3 ms"))?;
+    rows.push(scored(
+        "head 3 ms",
+        (head_3ms.value, head_3ms.t_start),
+        "g",
+        (80.0, "Euro NCAP 72/80 g"),
+        &rating::HEAD_3MS,
+    ));
+
+    let chest_g = accel("chest", Cfc::C180)?;
+    let chest_3ms = clip(&chest_g, 0.003, DurationMode::Cumulative).map_err(err("chest 3 ms"))?;
+    rows.push(rated(
+        "chest 3 ms (cumulative)".into(),
+        (chest_3ms.value, chest_3ms.t_start),
+        "g",
+        (60.0, "FMVSS 208 S6.3"),
+    ));
+    let chest_deflection_mm = t
+        .filtered("chest_deflection", Cfc::C180)?
+        .map(|d| -1000.0 * d);
+    rows.push(scored(
+        "chest deflection",
+        peak(&chest_deflection_mm, |d| d),
+        "mm",
+        (63.0, "FMVSS 208 S6.4 (63 mm); Euro NCAP 22/42 mm"),
+        &rating::CHEST_DEFLECTION,
+    ));
+
+    let neck = |a: &str| t.filtered(&format!("upper_neck_{a}"), Cfc::C600);
+    let (fx, fz, my) = (neck("fx")?, neck("fz")?, neck("my")?);
+    let n = nij(&fx, &fz, &my, NIJ_HYBRID3_50M, HYBRID3_CONDYLE_OFFSET).map_err(err("Nij"))?;
+    rows.push(rated(
+        "Nij".into(),
+        (n.value, n.time),
+        "",
+        (1.0, "FMVSS 208 S6.6(a), Hybrid III 50th intercepts"),
+    ));
+    let (tension, compression) = neck_axial_peaks(&fz).map_err(err("neck"))?;
+    rows.push(rated(
+        "neck tension".into(),
+        (tension.value / 1000.0, tension.time),
+        "kN",
+        (FMVSS208_NECK_TENSION / 1000.0, "FMVSS 208 S6.6(c)"),
+    ));
+    rows.push(rated(
+        "neck compression".into(),
+        (compression.value / 1000.0, compression.time),
+        "kN",
+        (FMVSS208_NECK_COMPRESSION / 1000.0, "FMVSS 208 S6.6(c)"),
+    ));
+    let neck_kn = [fz.map(|v| v / 1000.0), fx.map(|v| v / 1000.0)];
+
+    let mut femur_kn = Vec::new();
+    let mut curves = Vec::new();
+    let mut knee_kn = Vec::new();
+    for (side, s) in [("left", "l"), ("right", "r")] {
+        let fz = t.filtered(&format!("femur_{s}_fz"), Cfc::C600)?;
+        let f = femur(&fz, DurationMode::Cumulative).map_err(err("femur"))?;
+        let p = f.peak_compression;
+        rows.push(rated(
+            format!("femur compression {side}"),
+            (p.value / 1000.0, p.time),
+            "kN",
+            (FMVSS208_FEMUR_LIMIT / 1000.0, "FMVSS 208 S6.5"),
+        ));
+        let u = f.ncap_corridor.utilisation;
+        rows.push(Row {
+            rating: format!(
+                "{} ({:.2}/4 pts Euro NCAP)",
+                if f.ncap_corridor.exceeded {
+                    "exceeded"
+                } else {
+                    "met"
+                },
+                rating::FEMUR_COMPRESSION.points(p.value, 4.0)
+            ),
+            ..rated(
+                format!("femur Euro NCAP corridor {side}"),
+                (u, p.time),
+                "",
+                (1.0, "utilisation of 9.07 kN at 0 ms → 7.56 kN at ≥ 10 ms"),
+            )
+        });
+        let compression = fz.map(|v| (-v).max(0.0));
+        curves.push(
+            CORRIDOR_DURATIONS_MS
+                .iter()
+                .filter_map(|&d| {
+                    level_held_for(&compression, d / 1000.0, DurationMode::Cumulative)
+                        .map(|f| (d, f / 1000.0))
+                })
+                .collect(),
+        );
+        femur_kn.push(compression.map(|v| v / 1000.0));
+        let knee = t.signal(&format!("knee_{side}_contact_f"))?;
+        rows.push(info(
+            &format!("knee contact force {side}"),
+            peak(&knee, |v| v / 1000.0),
+            "kN",
+            "knee bolster design level 4–6 kN (padding-and-restraints.md §3)",
+        ));
+        knee_kn.push(knee.map(|v| v / 1000.0));
+        for cell in ["upper", "lower"] {
+            let c = |a: &str| t.filtered(&format!("tibia_{cell}_{s}_{a}"), Cfc::C600);
+            let ti = tibia_index(&c("mx")?, &c("my")?, &c("fz")?, HYBRID3_50M, false)
+                .map_err(err("tibia index"))?;
+            rows.push(scored(
+                &format!("tibia index {cell} {side}"),
+                (ti.value, ti.time),
+                "",
+                (1.3, "UN R94; Euro NCAP 0.4/1.3"),
+                &rating::TIBIA_INDEX,
+            ));
+        }
+    }
+
+    let mut belt_kn = Vec::new();
+    for name in channels
+        .names
+        .iter()
+        .filter_map(|n| n.strip_suffix("_force (N)"))
+        .filter(|n| n.contains("_seg"))
+    {
+        let f = t.signal(&format!("{name}_force"))?.map(|v| v / 1000.0);
+        rows.push(rated(
+            format!("belt force {name}"),
+            peak(&f, |v| v),
+            "kN",
+            (
+                WEBBING_BREAKING_N / 1000.0,
+                "webbing breaking strength, FMVSS 209 Type 1",
+            ),
+        ));
+        belt_kn.push((name.to_string(), f));
+    }
+
+    let x = t.signal("head_cg_x")?;
+    let (head_excursion_m, at) = peak(&x, |v| v - x.values[0]);
+    rows.push(info(
+        "head forward excursion",
+        (head_excursion_m * 1000.0, at),
+        "mm",
+        "head CG travel toward the front, vehicle frame",
+    ));
+
+    Ok(Results {
+        rows,
+        head_g,
+        hic15,
+        hic36,
+        chest_g,
+        chest_deflection_mm,
+        neck_kn,
+        femur_kn: femur_kn.try_into().expect("two sides"),
+        femur_duration_curves: curves.try_into().expect("two sides"),
+        knee_kn: knee_kn.try_into().expect("two sides"),
+        belt_kn,
+        head_excursion_m,
+    })
+}
+
+/// The Euro NCAP femur corridor as (duration ms, force kN) for plots.
+pub fn femur_corridor_kn() -> Vec<(f64, f64)> {
+    let c = euro_ncap_corridor();
+    CORRIDOR_DURATIONS_MS
+        .iter()
+        .map(|&d| (d, c.limit(d / 1000.0) / 1000.0))
+        .collect()
+}

@@ -1,0 +1,77 @@
+//! `injury-sim occupant --speed KMH --seat SEAT --belt BELT [...]`: the
+//! three-wheeler hitting a rigid wall with a seated Hybrid III 50th; writes
+//! the case file and the report to `reports/<case>/`.
+
+use super::data_root::data_root;
+use clap::Args as ClapArgs;
+use injury_sim::cases::occupant::{
+    Belt, CrashPulse, OccupantCase, Seat, DEFAULT_DURATION_S, DEFAULT_PULSE_DURATION_S,
+    PADDING_THICKNESS_M,
+};
+use injury_sim::cases::occupant_report;
+use injury_sim::cases::padding::Padding;
+use injury_sim::report;
+use std::path::PathBuf;
+
+/// A data file every occupant case includes (finds the data root).
+const PROBE: &str = "cases/common/occupant_three_wheeler.toml";
+
+/// Arguments of `injury-sim occupant`.
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// Impact speed into the rigid wall, km/h.
+    #[arg(long, allow_hyphen_values = true)]
+    speed: f64,
+    /// driver | passenger-left | passenger-centre | passenger-right.
+    #[arg(long)]
+    seat: String,
+    /// none | lap | lap-shoulder (a retrofit: the vehicle has no belt anchorages).
+    #[arg(long)]
+    belt: String,
+    /// Half-sine pulse duration, s.
+    #[arg(long, default_value_t = DEFAULT_PULSE_DURATION_S, allow_hyphen_values = true, conflicts_with = "pulse")]
+    pulse_duration: f64,
+    /// Measured vehicle pulse instead: CSV of time (s) and x acceleration, e.g. header `time (s),ax (g)`.
+    #[arg(long)]
+    pulse: Option<PathBuf>,
+    /// Simulated time, s.
+    #[arg(long, default_value_t = DEFAULT_DURATION_S, allow_hyphen_values = true)]
+    duration: f64,
+    /// Add interior padding to a surface with this force scale, 50 mm thick
+    /// unless a thickness in mm follows `@`, e.g. `driver_knee_zone=1@80`.
+    #[arg(long, num_args = 1.., value_name = "SURFACE=SCALE[@MM]")]
+    padding: Vec<String>,
+    /// Output folder (default: reports/<case name>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+/// Runs the case and writes the report.
+pub fn execute(args: Args) -> Result<(), String> {
+    let case = OccupantCase {
+        speed_kmh: args.speed,
+        seat: Seat::parse(&args.seat)?,
+        belt: Belt::parse(&args.belt)?,
+        pulse: match &args.pulse {
+            Some(file) => CrashPulse::read_csv(file)?,
+            None => CrashPulse::HalfSine {
+                duration_s: args.pulse_duration,
+            },
+        },
+        padding: args
+            .padding
+            .iter()
+            .map(|p| Padding::parse(p, PADDING_THICKNESS_M))
+            .collect::<Result<_, _>>()?,
+        duration_s: args.duration,
+    };
+    case.check()?;
+    let root = data_root(PROBE)?;
+    let out = args
+        .out
+        .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));
+    let done = occupant_report::run_and_report(&case, &root, &out)?;
+    print!("{}\n{}", case.name(), report::format_table(&done.rows));
+    println!("report: {}", out.display());
+    Ok(())
+}
