@@ -15,6 +15,8 @@
 //!
 //! - `command/pedestrian_central_30_with_report`: the whole
 //!   `injury-sim pedestrian --speed 30 --offset 0` command, report included.
+//! - `command/occupant_driver_lap_shoulder_30_with_report`: the whole
+//!   `injury-sim occupant --speed 30 --seat driver --belt lap-shoulder` command.
 //!
 //! Throughput is reported in elements/s = steps/s.
 //! Run: `cargo bench --bench engine`.
@@ -369,16 +371,18 @@ fn bench_runs(c: &mut Criterion) {
     group.finish();
 }
 
-/// Issue 4's budget: `injury-sim pedestrian --speed 30 --offset 0` (central
-/// 30 km/h), report included (CSV, PNG plots, kinematics picture), < 1 s wall.
-fn bench_pedestrian_command(c: &mut Criterion) {
-    let out = std::env::temp_dir().join("injury-sim-bench-pedestrian");
-    let mut g = c.benchmark_group("command");
-    g.sample_size(10);
-    g.bench_function("pedestrian_central_30_with_report", |b| {
+/// One whole command, report included (CSV, PNG plots, kinematics picture).
+fn bench_command(
+    g: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    name: &str,
+    args: &[&str],
+) {
+    let out = std::env::temp_dir().join(format!("injury-sim-bench-{name}"));
+    g.bench_function(name, |b| {
         b.iter(|| {
             let status = std::process::Command::new(env!("CARGO_BIN_EXE_injury-sim"))
-                .args(["pedestrian", "--speed", "30", "--offset", "0", "--out"])
+                .args(args)
+                .arg("--out")
                 .arg(&out)
                 .stdout(std::process::Stdio::null())
                 .status()
@@ -386,8 +390,33 @@ fn bench_pedestrian_command(c: &mut Criterion) {
             assert!(status.success());
         })
     });
+}
+
+/// Budgets of 1 s wall each: issue 4's `injury-sim pedestrian --speed 30
+/// --offset 0` and issue 6's 200 ms occupant run (driver, lap + shoulder belt).
+fn bench_commands(c: &mut Criterion) {
+    let mut g = c.benchmark_group("command");
+    g.sample_size(10);
+    bench_command(
+        &mut g,
+        "pedestrian_central_30_with_report",
+        &["pedestrian", "--speed", "30", "--offset", "0"],
+    );
+    bench_command(
+        &mut g,
+        "occupant_driver_lap_shoulder_30_with_report",
+        &[
+            "occupant",
+            "--speed",
+            "30",
+            "--seat",
+            "driver",
+            "--belt",
+            "lap-shoulder",
+        ],
+    );
     g.finish();
 }
 
-criterion_group!(benches, bench_steps, bench_runs, bench_pedestrian_command);
+criterion_group!(benches, bench_steps, bench_runs, bench_commands);
 criterion_main!(benches);

@@ -12,7 +12,8 @@ fn half_sine_csv(dir: &Path, unit: &str, scale: f64) -> std::path::PathBuf {
     let mut s = format!("time (s),ax ({unit})\n");
     for k in 0..=1000 {
         let t = k as f64 * 1e-4;
-        let a = -std::f64::consts::PI * v / (2.0 * t_end) * (std::f64::consts::PI * t / t_end).sin();
+        let a =
+            -std::f64::consts::PI * v / (2.0 * t_end) * (std::f64::consts::PI * t / t_end).sin();
         s += &format!("{t},{}\n", a * scale);
     }
     let p = dir.join(format!("pulse_{unit}.csv").replace('/', ""));
@@ -39,7 +40,10 @@ fn measured_pulse_in_g_or_si_gives_the_impact_speed() {
             ..case
         };
         let e = wrong.check().unwrap_err();
-        assert!(e.contains("removes 30.0 km/h but --speed is 50 km/h"), "{e}");
+        assert!(
+            e.contains("removes 30.0 km/h but --speed is 50 km/h"),
+            "{e}"
+        );
     }
 }
 
@@ -47,7 +51,11 @@ fn measured_pulse_in_g_or_si_gives_the_impact_speed() {
 fn pulse_file_with_time_going_back_is_rejected_with_its_line() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("bad.csv");
-    std::fs::write(&p, "time (s),ax (g)\n0.0,0\n0.001,-5\n0.0005,-8\n0.002,-3\n").unwrap();
+    std::fs::write(
+        &p,
+        "time (s),ax (g)\n0.0,0\n0.001,-5\n0.0005,-8\n0.002,-3\n",
+    )
+    .unwrap();
     let e = CrashPulse::read_csv(&p).unwrap_err();
     assert!(e.contains("bad.csv") && e.contains("line 4"), "{e}");
     assert_eq!(e.lines().count(), 1, "{e}");
