@@ -51,7 +51,7 @@ BEAD_SHAPE = [(0.0, 0.0), (0.02, 0.75), (0.05, 0.92), (0.1, 1.0), (0.2, 1.08), (
               (0.8, 5.0)]
 EPP_SIGMA10 = 0.3e6 / interp(BEAD_SHAPE, 0.25)
 EPP = [(e, s * EPP_SIGMA10) for e, s in BEAD_SHAPE]
-PAD_T = 0.075  # knee pad thickness, m: PR §3 knee bolster 50-100 mm of crush
+PAD_T = 0.05  # knee pad thickness, m: PR §3 knee bolster 50-100 mm of crush (the low end)
 # HIII knee ellipsoid (0.06, 0.06, 0.05) m, pole along the femur
 # (dummies/hybrid3_50m/legs.toml): pole radius of curvature 0.06²/0.05 (PR §2);
 # a sphere cap of that radius, since the thigh behind the 0.05 m deep knee
@@ -76,7 +76,7 @@ def main():
     print("seat_foam (buttocks on a", CUSHION_T, "m cushion):")
     print("  " + ", ".join(f"[{d:.3f}, {f:.0f}]" for d, f in cushion))
     r = KNEE_R
-    pad = column_rows(EPP, lambda d: sphere_cap_area(KNEE_R, d), PAD_T, [0.005, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07])
+    pad = column_rows(EPP, lambda d: sphere_cap_area(KNEE_R, d), PAD_T, [0.005, 0.01, 0.02, 0.03, 0.04, 0.045])
     print(f"interior_padding (knee, pole radius {r:.3f} m, EPP sigma10 {EPP_SIGMA10/1e6:.3f} MPa, t {PAD_T} m):")
     print("  " + ", ".join(f"[{d:.3f}, {f:.0f}]" for d, f in pad))
     w = SEATED_KG * 9.81
