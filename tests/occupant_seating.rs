@@ -19,9 +19,21 @@ use std::path::Path;
 /// Seat file, its cushion surface and its knee zone.
 const SEATS: [(&str, &str, &str); 4] = [
     ("seat_driver", "driver_seat_cushion", "driver_knee_zone"),
-    ("seat_passenger_left", "bench_cushion", "passenger_knee_zone"),
-    ("seat_passenger_centre", "bench_cushion", "passenger_knee_zone"),
-    ("seat_passenger_right", "bench_cushion", "passenger_knee_zone"),
+    (
+        "seat_passenger_left",
+        "bench_cushion",
+        "passenger_knee_zone",
+    ),
+    (
+        "seat_passenger_centre",
+        "bench_cushion",
+        "passenger_knee_zone",
+    ),
+    (
+        "seat_passenger_right",
+        "bench_cushion",
+        "passenger_knee_zone",
+    ),
 ];
 
 /// Height of the dummy's H-point above its loaded seat plane, m
@@ -199,7 +211,13 @@ fn knee_gaps_and_headroom() {
         }
         let head = ellipsoid("head_skin");
         let head_top = head.centre().z + head.support_distance(&Vector3::z());
-        for tube in ["roof_frame_front", "roof_hoop_middle", "roof_hoop_rear", "roof_rail_left", "roof_rail_right"] {
+        for tube in [
+            "roof_frame_front",
+            "roof_hoop_middle",
+            "roof_hoop_rear",
+            "roof_rail_left",
+            "roof_rail_right",
+        ] {
             let t = ellipsoid_surface(&case, tube);
             assert!(
                 head_top < t,
@@ -217,7 +235,11 @@ fn ellipsoid_surface(case: &CaseFile, name: &str) -> f64 {
         .find(|s| s.name == name)
         .unwrap_or_else(|| panic!("no surface {name}"));
     match &s.shape {
-        SurfaceShape::Ellipsoid { semi_axes, center, rpy } => {
+        SurfaceShape::Ellipsoid {
+            semi_axes,
+            center,
+            rpy,
+        } => {
             assert_eq!(*rpy, [0.0; 3], "{name}: expected an axis-aligned tube");
             center[2] - semi_axes[2]
         }
