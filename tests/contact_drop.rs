@@ -261,3 +261,36 @@ fn padding_thickness_scales_force_plateau_and_crush() {
         );
     }
 }
+
+/// A small ellipsoid crushing a soft surface deeper than its own half-extent
+/// (a knee into thick padding): the contact holds past the centre, so the
+/// drop stays the spring–mass solution — peak v·√(k·m), contact time
+/// π·√(m/k), depth v·√(m/k) = 1.5 radii here.
+#[test]
+fn soft_plane_contact_holds_deeper_than_the_half_extent() {
+    let r = 0.02;
+    let depth = 1.5 * r;
+    let k = M * V * V / (depth * depth);
+    let case = format!(
+        "[simulation]\nend_time = 0.08\ntime_step = 1e-5\noutput_rate = 100000\ngravity = [0.0, 0.0, 0.0]\n\
+         [[characteristic]]\nname = \"skin\"\nstiffness = {k}\n{PLANE}characteristic = \"skin\"\n{}\n\
+         [[contact]]\nname = \"floor\"\na = [\"ball\"]\nb = [\"ground\"]\ncharacteristic = \"skin\"\n",
+        free_body("ball", M, [0.0, 0.0, r + 1e-4], [0.0, 0.0, -V], r, Some("skin"))
+    );
+    let c = run(&case);
+    let (peak, duration) = peak_and_duration(&c);
+    assert!(
+        (peak / (V * (k * M).sqrt()) - 1.0).abs() < 5e-3,
+        "peak {peak}"
+    );
+    assert!(
+        (duration / (std::f64::consts::PI * (M / k).sqrt()) - 1.0).abs() < 5e-3,
+        "duration {duration}"
+    );
+    let z = col(&c, "ball_z (m)");
+    let deepest = r - z.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(
+        (deepest / depth - 1.0).abs() < 5e-3,
+        "depth {deepest} vs {depth}"
+    );
+}

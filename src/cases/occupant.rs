@@ -32,8 +32,35 @@ pub const SPEED_TOLERANCE: f64 = 0.05;
 pub const PADDING_CHARACTERISTIC: &str = "interior_padding";
 /// Default thickness of that layer, m (interior.toml: the table's thickness).
 pub const PADDING_THICKNESS_M: f64 = 0.05;
-/// Interior surfaces; `--padding` takes these names (interior.toml).
-pub const SURFACES: [&str; 0] = [];
+/// Interior surfaces `--padding` takes (interior.toml): the knee zones, the
+/// head zones, then the other rigid parts an occupant can reach. Seat
+/// cushions and backrests are foam already; the floor carries the feet.
+pub const SURFACES: [&str; 24] = [
+    "driver_knee_zone",
+    "passenger_knee_zone",
+    "dash_lower_edge",
+    "windshield_inner",
+    "windshield_frame_upper",
+    "windshield_frame_lower",
+    "windshield_pillar_left",
+    "windshield_pillar_right",
+    "roof_frame_front",
+    "roof_hoop_middle",
+    "roof_hoop_rear",
+    "roof_rail_left",
+    "roof_rail_right",
+    "handlebar",
+    "steering_column",
+    "dashboard_top",
+    "dash_edge",
+    "grab_rail",
+    "driver_seat_back",
+    "partition_front_left",
+    "partition_front_right",
+    "footwell_front",
+    "shield_inner_left",
+    "shield_inner_right",
+];
 
 /// Where the occupant sits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

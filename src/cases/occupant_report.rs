@@ -84,21 +84,18 @@ pub fn write_plots(out: &Path, name: &str, r: &Results) -> Result<(), String> {
         duration,
     ];
     report::write_grid_png(&out.join("femur.png"), &femur, 1).map_err(e)?;
-    let mut belts = Plot::new("belt segment forces", "time (s)", "force (kN)");
-    for (label, f) in &r.belt_kn {
-        belts = belts.series(label, &times(f), &f.values);
+    let mut restraint = vec![sides(
+        "knee contact force with the interior",
+        "force (kN)",
+        &r.knee_kn,
+    )];
+    if !r.belt_kn.is_empty() {
+        let mut belts = Plot::new("belt segment forces", "time (s)", "force (kN)");
+        for (label, f) in &r.belt_kn {
+            belts = belts.series(label, &times(f), &f.values);
+        }
+        restraint.push(belts);
     }
-    if r.belt_kn.is_empty() {
-        belts.title.push_str(" (no belt)");
-    }
-    let restraint = [
-        sides(
-            "knee contact force with the interior",
-            "force (kN)",
-            &r.knee_kn,
-        ),
-        belts,
-    ];
     report::write_grid_png(&out.join("restraint.png"), &restraint, 1).map_err(e)
 }
 

@@ -154,7 +154,11 @@ impl ContactModel {
             match &sb.shape {
                 Shape::Plane(p) => {
                     let world = p.transformed(&pose_b);
-                    geometry::contact(&ea, Surface::Plane(&world), &mut found);
+                    if state.history[k].is_empty() {
+                        geometry::contact(&ea, Surface::Plane(&world), &mut found);
+                    } else {
+                        found.extend(geometry::ellipsoid_plane_loaded(&ea, &world));
+                    }
                 }
                 Shape::Ellipsoid { semi_axes, local } => {
                     let eb = Ellipsoid::new(*semi_axes, pose_b * local);

@@ -9,7 +9,9 @@
 //!   along `normal`;
 //! - a surface acts only on an ellipsoid whose centre is on its front side
 //!   (`depth <= ` the ellipsoid's half-extent along the normal); deeper means
-//!   the ellipsoid has passed through, and the query reports nothing.
+//!   the ellipsoid has passed through, and the query reports nothing — except
+//!   for a plane contact already under load, which holds until the whole
+//!   ellipsoid has passed ([`ellipsoid_plane_loaded`]).
 
 mod ellipsoid;
 mod ellipsoid_pair;
@@ -23,7 +25,7 @@ pub use ellipsoid_pair::{ellipsoid_ellipsoid, ellipsoid_ellipsoid_from};
 pub use mesh::{decode_feature, FeatureKind, TriMeshSurface};
 pub use mesh_contact::ellipsoid_mesh;
 pub use mesh_io::{read_mesh, MeshDataError, MeshError};
-pub use plane::{ellipsoid_plane, Plane, Rectangle};
+pub use plane::{ellipsoid_plane, ellipsoid_plane_loaded, Plane, Rectangle};
 
 use nalgebra::{Isometry3, Point3, Vector3};
 

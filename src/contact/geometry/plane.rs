@@ -85,13 +85,28 @@ impl Plane {
 /// only when the projection lies inside (edges included). `None` when
 /// separated, touching, or when the centre is behind the plane.
 pub fn ellipsoid_plane(e: &Ellipsoid, p: &Plane) -> Option<ContactPoint> {
+    plane_contact(e, p, 1.0)
+}
+
+/// [`ellipsoid_plane`] for a contact that already carries load: it holds
+/// until the whole ellipsoid has passed (depth up to twice the half-extent).
+/// A soft padding crushes deeper than a small body ellipsoid's half-extent
+/// (a 50 mm knee into 50 mm of foam); the side was settled at first touch.
+pub fn ellipsoid_plane_loaded(e: &Ellipsoid, p: &Plane) -> Option<ContactPoint> {
+    plane_contact(e, p, 2.0)
+}
+
+/// The contact while the depth is at most `reach` × the half-extent.
+fn plane_contact(e: &Ellipsoid, p: &Plane, reach: f64) -> Option<ContactPoint> {
     let n = p.normal.into_inner();
     let plunge = e.support_frame().plunge(&n, n.dot(&p.point.coords));
     let point = Point3::from(plunge.surface_point(&n));
-    (plunge.is_contact() && p.contains(&point)).then_some(ContactPoint {
-        depth: plunge.depth,
-        normal: n,
-        point,
-        feature: 0,
-    })
+    (plunge.depth > 0.0 && plunge.depth <= reach * plunge.extent && p.contains(&point)).then_some(
+        ContactPoint {
+            depth: plunge.depth,
+            normal: n,
+            point,
+            feature: 0,
+        },
+    )
 }
