@@ -113,8 +113,16 @@ impl ContactLaw {
         }
     }
 
-    /// Elastic force at `deflection` (> 0) given the history; returns the
-    /// force and the updated history.
+    /// The history of a contact loaded along the loading curve to `deflection`.
+    pub fn on_loading_curve(&self, deflection: f64) -> History {
+        History {
+            deflection,
+            force: self.loading.eval(deflection).max(0.0),
+            ..History::default()
+        }
+    }
+
+    /// Elastic (table) force at `deflection` (> 0) after the history `h`, N.
     #[inline]
     pub fn elastic(&self, deflection: f64, h: &History) -> f64 {
         let upper = self.loading.eval(deflection).max(0.0);

@@ -85,6 +85,9 @@ pub struct ContactState {
     scratch: Vec<ContactPoint>,
     /// Reused buffer for the history being built this step (no allocation per step).
     spare: Vec<Remembered>,
+    /// Whether a step has been applied: contacts found at the start of the run
+    /// begin on their loading curve (their energy is the initial elastic energy).
+    started: bool,
 }
 
 /// Energies and powers of the contact forces of one step.
@@ -119,6 +122,7 @@ impl ContactState {
             history: vec![Vec::new(); model.pairs.len()],
             scratch: Vec::new(),
             spare: Vec::new(),
+            started: false,
         }
     }
 }
@@ -193,8 +197,11 @@ impl ContactModel {
                 return Err(err);
             }
             for c in &found {
-                let h = recall(&previous, c);
                 let law = &pair.law;
+                let h = recall(&previous, c).unwrap_or(match state.started {
+                    true => History::default(),
+                    false => law.on_loading_curve(c.depth),
+                });
                 let elastic = law.elastic(c.depth, &h);
                 let p = c.point.coords;
                 let rel = point_velocity(&va, &p) - point_velocity(&vb, &p);
@@ -245,6 +252,7 @@ impl ContactModel {
             state.spare = previous;
         }
         state.scratch = found;
+        state.started = true;
         Ok(totals)
     }
 }
@@ -269,16 +277,16 @@ fn may_touch_mesh(e: &Ellipsoid, mesh: &TriMeshSurface, pose: &Isometry3<f64>) -
 /// mesh patch to the next), the previous entry nearest to it within
 /// [`RECALL_DISTANCE`] — so a contact sliding across triangles keeps its
 /// loading state instead of restarting (which would inject energy).
-fn recall(previous: &[Remembered], c: &ContactPoint) -> History {
+fn recall(previous: &[Remembered], c: &ContactPoint) -> Option<History> {
     if let Some(&(_, _, _, h)) = previous.iter().find(|(f, _, _, _)| *f == c.feature) {
-        return h;
+        return Some(h);
     }
     previous
         .iter()
         .map(|(_, p, _, h)| ((p - c.point).norm(), *h))
         .filter(|(d, _)| *d < RECALL_DISTANCE)
         .min_by(|a, b| a.0.total_cmp(&b.0))
-        .map_or(History::default(), |(_, h)| h)
+        .map(|(_, h)| h)
 }
 
 fn add_force(f_ext: &mut [Vector6<f64>], frame: Frame, p: &Vector3<f64>, f: &Vector3<f64>) {
