@@ -105,3 +105,17 @@ fn bad_arguments() {
         assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
     }
 }
+
+/// The template writes the committed case files (cases/occupant/), so
+/// `injury-sim occupant` and `injury-sim run` run the same case.
+#[test]
+fn template_is_the_case_files() {
+    for seat in Seat::ALL {
+        for belt in Belt::ALL {
+            let case = OccupantCase::new(30.0, seat, belt);
+            let path = format!("cases/occupant/{}.toml", case.name());
+            let file = std::fs::read_to_string(&path).expect("case file");
+            assert_eq!(case.to_toml("../.."), file, "{path}");
+        }
+    }
+}
