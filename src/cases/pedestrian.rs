@@ -11,6 +11,8 @@
 use super::padding::Padding;
 use std::fmt::Write as _;
 
+/// The shared include of every pedestrian case, relative to the data root.
+pub const COMMON: &str = "cases/common/pedestrian_three_wheeler.toml";
 /// Standard gravity, m/s² (braking is given in g).
 pub const G: f64 = 9.80665;
 /// Highest accepted impact speed, km/h: the vehicle's top speed 55 km/h

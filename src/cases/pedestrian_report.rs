@@ -112,10 +112,14 @@ pub struct Report {
     pub results: Results,
 }
 
-/// Runs `case` (its shared include at `common`) and writes the report folder
-/// `out`: case.toml, channels.csv, summary.csv, the plots and kinematics.png.
-/// A run that fails part-way still writes the channels it computed.
-pub fn run_and_report(case: &PedestrianCase, common: &Path, out: &Path) -> Result<Report, String> {
+/// Writes `out/case.toml` for `case` (its shared include at `common`), then
+/// loads and assembles it. Nothing else is written: the study runner
+/// simulates the system itself and keeps only the criteria.
+pub fn assemble_case(
+    case: &PedestrianCase,
+    common: &Path,
+    out: &Path,
+) -> Result<assemble::System, String> {
     let case_path = out.join("case.toml");
     std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     report::write_atomically(
@@ -124,7 +128,24 @@ pub fn run_and_report(case: &PedestrianCase, common: &Path, out: &Path) -> Resul
     )
     .map_err(|e| format!("{}: cannot write: {e}", case_path.display()))?;
     let loaded = model::load_case(&case_path).map_err(|e| e.to_string())?;
-    let system = assemble::assemble(&loaded).map_err(|e| e.to_string())?;
+    assemble::assemble(&loaded).map_err(|e| e.to_string())
+}
+
+/// The injury results of a finished run of `case`.
+pub fn evaluate_case(
+    case: &PedestrianCase,
+    channels: &simulate::Channels,
+) -> Result<Results, String> {
+    let (v0, a) = (case.speed_kmh / 3.6, case.braking_g * G);
+    evaluate(channels, |t| (v0 - a * t).max(0.0))
+}
+
+/// Runs `case` (its shared include at `common`) and writes the report folder
+/// `out`: case.toml, channels.csv, summary.csv, the plots and kinematics.png.
+/// A run that fails part-way still writes the channels it computed.
+pub fn run_and_report(case: &PedestrianCase, common: &Path, out: &Path) -> Result<Report, String> {
+    let case_path = out.join("case.toml");
+    let system = assemble_case(case, common, out)?;
     let mut recorder = report::SnapshotRecorder::new(&system.contact, report::SNAPSHOT_INTERVAL);
     let channels_path = out.join("channels.csv");
     let write_channels = |c: &simulate::Channels| {
@@ -143,8 +164,7 @@ pub fn run_and_report(case: &PedestrianCase, common: &Path, out: &Path) -> Resul
         }
     };
     write_channels(&channels)?;
-    let (v0, a) = (case.speed_kmh / 3.6, case.braking_g * G);
-    let results = evaluate(&channels, |t| (v0 - a * t).max(0.0))?;
+    let results = evaluate_case(case, &channels)?;
     let rows = summary_rows(&results);
     report::write_summary_csv(&out.join("summary.csv"), &rows).map_err(|e| e.to_string())?;
     write_plots(out, &case.name(), &results)?;

@@ -2,6 +2,7 @@
 
 pub mod certify;
 pub mod criteria;
+mod data_root;
 pub mod pedestrian;
 pub mod run;
 

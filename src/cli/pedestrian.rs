@@ -2,15 +2,13 @@
 //! front striking the standing 50th pedestrian; writes the case file and the
 //! report to `reports/<case>/`.
 
+use super::data_root::data_root;
 use clap::Args as ClapArgs;
 use injury_sim::cases::padding::Padding;
-use injury_sim::cases::pedestrian::{PedestrianCase, Side, PADDING_THICKNESS_M};
+use injury_sim::cases::pedestrian::{PedestrianCase, Side, COMMON, PADDING_THICKNESS_M};
 use injury_sim::cases::pedestrian_report;
 use injury_sim::report;
 use std::path::PathBuf;
-
-/// Where the shared case data lives, relative to the data root.
-const COMMON: &str = "cases/common/pedestrian_three_wheeler.toml";
 
 /// Arguments of `injury-sim pedestrian`.
 #[derive(ClapArgs, Debug)]
@@ -58,7 +56,7 @@ pub fn execute(args: Args) -> Result<(), String> {
             .collect::<Result<_, _>>()?,
     };
     case.check()?;
-    let common = data_root()?.join(COMMON);
+    let common = data_root(COMMON)?.join(COMMON);
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));
@@ -80,22 +78,4 @@ pub fn execute(args: Args) -> Result<(), String> {
         out.display()
     );
     Ok(())
-}
-
-/// The folder holding `cases/common/...`: $INJURY_SIM_DATA, the working
-/// directory, or the source tree this binary was built from.
-fn data_root() -> Result<PathBuf, String> {
-    let candidates = [
-        std::env::var_os("INJURY_SIM_DATA").map(PathBuf::from),
-        Some(PathBuf::from(".")),
-        Some(PathBuf::from(env!("CARGO_MANIFEST_DIR"))),
-    ];
-    for c in candidates.into_iter().flatten() {
-        if c.join(COMMON).is_file() {
-            return std::path::absolute(&c).map_err(|e| e.to_string());
-        }
-    }
-    Err(format!(
-        "cannot find {COMMON}: run from the injury-sim folder or set INJURY_SIM_DATA"
-    ))
 }
