@@ -17,3 +17,4 @@ pub mod report;
 pub mod sensors;
 pub mod signal;
 pub mod simulate;
+pub mod study;

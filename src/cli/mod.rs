@@ -5,6 +5,7 @@ pub mod criteria;
 mod data_root;
 pub mod pedestrian;
 pub mod run;
+pub mod study;
 
 use clap::{Parser, Subcommand};
 
@@ -26,6 +27,8 @@ enum Command {
     Pedestrian(pedestrian::Args),
     /// Run the Part 572 Hybrid III certification tests and judge them.
     Certify(certify::Args),
+    /// Parametric study over a base case (padding, speed, ...): study.csv, plots, summary.
+    Study(study::Args),
 }
 
 /// Runs the parsed command; the error is the one-line message to print.
@@ -35,5 +38,6 @@ pub fn execute(cli: Cli) -> Result<(), String> {
         Command::Criteria(args) => criteria::execute(args),
         Command::Pedestrian(args) => pedestrian::execute(args),
         Command::Certify(args) => certify::execute(args),
+        Command::Study(args) => study::execute(args),
     }
 }

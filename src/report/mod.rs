@@ -6,6 +6,7 @@ mod atomic;
 mod canvas;
 mod channels_csv;
 mod error;
+mod heatmap;
 mod kinematics;
 mod kinematics_draw;
 mod plot;
@@ -16,6 +17,7 @@ mod summary;
 pub use atomic::write_atomically;
 pub use channels_csv::write_channels;
 pub use error::ReportError;
+pub use heatmap::{write_heatmap_png, HeatMap};
 pub use kinematics::{
     write_kinematics_png, PlacedSurface, Snapshot, SnapshotRecorder, WorldShape, KINEMATICS_SIZE,
     SNAPSHOT_INTERVAL,

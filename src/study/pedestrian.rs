@@ -1,0 +1,94 @@
+//! The pedestrian base case of a study (`base = "pedestrian"`).
+
+use super::base::{Base, FactorDef, Point};
+use crate::cases::pedestrian::{self as ped, PedestrianCase, Side};
+use crate::cases::pedestrian_report::{assemble_case, evaluate_case, run_and_report};
+use crate::cases::pedestrian_results::Row;
+use crate::simulate;
+use std::path::Path;
+
+/// The three-wheeler striking the standing pedestrian (`cases::pedestrian`).
+pub struct Pedestrian;
+
+const FACTORS: &[FactorDef] = &[
+    FactorDef {
+        name: "speed",
+        unit: "km/h",
+        words: &[],
+    },
+    FactorDef {
+        name: "offset",
+        unit: "m",
+        words: &[],
+    },
+    FactorDef {
+        name: "side",
+        unit: "",
+        words: &["left", "right"],
+    },
+    FactorDef {
+        name: "braking",
+        unit: "g",
+        words: &[],
+    },
+    FactorDef {
+        name: "duration",
+        unit: "s",
+        words: &[],
+    },
+];
+
+impl Pedestrian {
+    /// The case at `point`: the study's settings over the command's defaults
+    /// (`injury-sim pedestrian`: central, 30 km/h unless given).
+    fn case(point: &Point) -> PedestrianCase {
+        PedestrianCase {
+            speed_kmh: point.number("speed", 30.0),
+            offset_m: point.number("offset", 0.0),
+            side: match point.text("side", "left") {
+                "right" => Side::Right,
+                _ => Side::Left,
+            },
+            braking_g: point.number("braking", ped::DEFAULT_BRAKING_G),
+            duration_s: point.number("duration", ped::DEFAULT_DURATION_S),
+            padding: point.padding.clone(),
+        }
+    }
+}
+
+impl Base for Pedestrian {
+    fn kind(&self) -> &'static str {
+        "pedestrian"
+    }
+    fn factors(&self) -> &'static [FactorDef] {
+        FACTORS
+    }
+    fn surfaces(&self) -> &'static [&'static str] {
+        &ped::SURFACES
+    }
+    fn padding_thickness_m(&self) -> f64 {
+        ped::PADDING_THICKNESS_M
+    }
+    fn common(&self) -> &'static str {
+        ped::COMMON
+    }
+    fn check(&self, point: &Point) -> Result<(), String> {
+        Self::case(point).check()
+    }
+    fn run(
+        &self,
+        point: &Point,
+        root: &Path,
+        dir: &Path,
+        report: bool,
+    ) -> Result<Vec<Row>, String> {
+        let case = Self::case(point);
+        let common = root.join(ped::COMMON);
+        if report {
+            return Ok(run_and_report(&case, &common, dir)?.results.rows);
+        }
+        let system = assemble_case(&case, &common, dir)?;
+        let channels = simulate::run(&system).map_err(|f| f.to_string())?;
+        Ok(evaluate_case(&case, &channels)?.rows)
+    }
+}
