@@ -149,7 +149,7 @@ pub fn execute(args: Args) -> Result<(), String> {
 fn report(f: &Finished, out: &Path, shard: bool) {
     let (done, failed) = (f.results.records.len(), f.results.failed());
     println!(
-        "{}: {done} of {} runs in study.csv ({failed} failed; {} run now)",
+        "{}: {done} of {} runs in study.csv ({failed} failed; {} run by this command)",
         out.join("study.csv").display(),
         f.plan.len(),
         f.todo

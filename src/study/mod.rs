@@ -15,6 +15,7 @@ pub mod response;
 pub mod run;
 pub mod slurm;
 pub mod spec;
+mod spec_fields;
 pub mod summary;
 pub mod table;
 

@@ -1,0 +1,49 @@
+//! The study runner's parallel speed-up: one 32-run pedestrian study
+//! (speed 20/30 km/h × 8 frame padding scales × 2 thicknesses, full
+//! 0.5 s runs) on 1 and on 2 worker threads, wall time of each and their
+//! ratio. A measured command rather than a criterion loop: one sample takes
+//! tens of seconds. Run: `cargo bench --bench study`.
+
+use injury_sim::study::{self, Options, Spec};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+
+const STUDY: &str = r#"
+base = "pedestrian"
+[factors]
+speed = [20, 30]
+[padding.frame]
+surfaces = ["frame_upper", "frame_pillar_left", "frame_pillar_right", "frame_lower", "roof_rail"]
+scale = [0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.0]
+thickness = [30, 50]
+"#;
+
+fn time_study(spec: &Spec, out: &Path, jobs: usize) -> f64 {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let options = Options {
+        jobs,
+        reports: false,
+        resume: false,
+        shard: None,
+        out: out.into(),
+        root,
+    };
+    let start = Instant::now();
+    let done = study::run_study(spec, &options, &AtomicBool::new(false), |_| {}, |_, _| {})
+        .expect("study runs");
+    assert_eq!((done.results.records.len(), done.results.failed()), (32, 0));
+    start.elapsed().as_secs_f64()
+}
+
+fn main() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("bench_32.toml");
+    std::fs::write(&file, STUDY).expect("write study");
+    let spec = Spec::read(&file).expect("study file");
+    let one = time_study(&spec, &dir.path().join("jobs1"), 1);
+    let two = time_study(&spec, &dir.path().join("jobs2"), 2);
+    let same = std::fs::read(dir.path().join("jobs1/study.csv")).ok()
+        == std::fs::read(dir.path().join("jobs2/study.csv")).ok();
+    println!("study of 32 runs: 1 core {one:.1} s, 2 cores {two:.1} s, ratio {:.2} (target ≤ 0.60); study.csv identical: {same}", two / one);
+}
