@@ -2,7 +2,10 @@
 //! (speed 20/30 km/h × 8 frame padding scales × 2 thicknesses, full
 //! 0.5 s runs) on 1 and on 2 worker threads, wall time of each and their
 //! ratio. A measured command rather than a criterion loop: one sample takes
-//! tens of seconds. Run: `cargo bench --bench study`.
+//! tens of seconds. The two are measured alternately `STUDY_BENCH_REPEATS`
+//! times (default 3) and the fastest of each is compared, so a burst of
+//! other work on the machine slows single samples, not the result; every
+//! sample is printed. Run: `cargo bench --bench study`.
 
 use injury_sim::study::{self, Options, Spec};
 use std::path::{Path, PathBuf};

@@ -398,8 +398,9 @@ fn a_failing_run_is_marked_and_the_others_go_on() {
     );
 }
 
-/// A real SIGINT: the running runs finish, study.csv holds the finished
-/// ones and is valid (--resume reads it and completes the study).
+/// A real SIGINT: the running run finishes, study.csv holds the finished
+/// ones and is valid (--resume reads it and completes the study), and the
+/// exit status says the study is unfinished.
 #[test]
 fn ctrl_c_leaves_a_valid_study_csv() {
     let dir = tempfile::tempdir().unwrap();
@@ -412,11 +413,12 @@ fn ctrl_c_leaves_a_valid_study_csv() {
     )
     .unwrap();
     let out = dir.path().join("out");
-    let mut child = injury_sim()
+    let child = injury_sim()
         .arg("study")
         .arg(&file)
         .args(["--jobs", "1", "--out"])
         .arg(&out)
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let csv = out.join("study.csv");
@@ -430,7 +432,12 @@ fn ctrl_c_leaves_a_valid_study_csv() {
         .status()
         .unwrap();
     assert!(kill.success());
-    assert!(child.wait().unwrap().success());
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && stderr.contains("--resume to go on"),
+        "{stderr}"
+    );
     let rows = std::fs::read_to_string(&csv).unwrap().lines().count() - 1;
     assert!(
         (1..8).contains(&rows),

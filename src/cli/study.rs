@@ -51,7 +51,8 @@ enum Merge {
     },
 }
 
-/// Stop flag set by Ctrl-C: no further run starts; a second Ctrl-C exits at once.
+/// Stop flag set by Ctrl-C or SIGTERM (Slurm's time limit, scancel): no
+/// further run starts; a second signal exits at once.
 static STOP: AtomicBool = AtomicBool::new(false);
 
 /// Runs the command.
@@ -143,20 +144,25 @@ pub fn execute(args: Args) -> Result<(), String> {
     )?;
     bar.finish_and_clear();
     report(&finished, &out, options.shard.is_some());
-    Ok(())
+    match finished.interrupted {
+        true => Err(format!(
+            "interrupted: {} of {} runs are in {}; run the same command with --resume to go on",
+            finished.results.records.len(),
+            finished.plan.len(),
+            out.join("study.csv").display()
+        )),
+        false => Ok(()),
+    }
 }
 
 fn report(f: &Finished, out: &Path, shard: bool) {
     let (done, failed) = (f.results.records.len(), f.results.failed());
     println!(
-        "{}: {done} of {} runs in study.csv ({failed} failed; {} run by this command)",
+        "{}: {done} of {} runs in study.csv ({failed} failed)",
         out.join("study.csv").display(),
         f.plan.len(),
-        f.todo
     );
-    if f.interrupted {
-        println!("interrupted: run the same command with --resume to go on");
-    } else if shard {
+    if shard && !f.interrupted {
         println!("shard done: join the shards with `injury-sim study merge DIR...`");
     }
     for n in &f.notes {
@@ -179,7 +185,6 @@ fn merge(dirs: &[PathBuf], out: Option<PathBuf>) -> Result<(), String> {
         )],
     };
     let f = Finished {
-        todo: 0,
         interrupted: false,
         plan,
         results,

@@ -113,8 +113,6 @@ pub struct Options {
 /// What a study run did.
 pub struct Finished {
     pub plan: Vec<Run>,
-    /// Runs this invocation was to run (its shard, less those already done).
-    pub todo: usize,
     pub results: Results,
     /// Stopped (Ctrl-C) before every run was done.
     pub interrupted: bool,
@@ -166,7 +164,6 @@ pub fn run_study(
     };
     Ok(Finished {
         plan,
-        todo: todo.len(),
         results,
         interrupted: !complete,
         notes,
