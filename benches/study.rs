@@ -44,9 +44,25 @@ fn main() {
     let file = dir.path().join("bench_32.toml");
     std::fs::write(&file, STUDY).expect("write study");
     let spec = Spec::read(&file).expect("study file");
-    let one = time_study(&spec, &dir.path().join("jobs1"), 1);
-    let two = time_study(&spec, &dir.path().join("jobs2"), 2);
-    let same = std::fs::read(dir.path().join("jobs1/study.csv")).ok()
-        == std::fs::read(dir.path().join("jobs2/study.csv")).ok();
-    println!("study of 32 runs: 1 core {one:.1} s, 2 cores {two:.1} s, ratio {:.2} (target ≤ 0.60); study.csv identical: {same}", two / one);
+    let repeats: usize = std::env::var("STUDY_BENCH_REPEATS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3);
+    let (mut ones, mut twos) = (Vec::new(), Vec::new());
+    for k in 0..repeats {
+        ones.push(time_study(&spec, &dir.path().join(format!("jobs1_{k}")), 1));
+        twos.push(time_study(&spec, &dir.path().join(format!("jobs2_{k}")), 2));
+        println!(
+            "sample {k}: 1 core {:.1} s, 2 cores {:.1} s",
+            ones[k], twos[k]
+        );
+    }
+    let fastest = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let (one, two) = (fastest(&ones), fastest(&twos));
+    let read = |d: &str| std::fs::read(dir.path().join(d).join("study.csv")).ok();
+    println!(
+        "study of 32 runs, fastest of {repeats}: 1 core {one:.1} s, 2 cores {two:.1} s, ratio {:.2} (target ≤ 0.60); study.csv identical: {}",
+        two / one,
+        read("jobs1_0") == read("jobs2_0")
+    );
 }
