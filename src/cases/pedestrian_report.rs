@@ -81,14 +81,22 @@ pub struct Report {
     pub results: Results,
 }
 
+/// The injury results of a finished run of `case`.
+pub fn evaluate_case(
+    case: &PedestrianCase,
+    channels: &crate::simulate::Channels,
+) -> Result<Results, String> {
+    let (v0, a) = (case.speed_kmh / 3.6, case.braking_g * G);
+    evaluate(channels, |t| (v0 - a * t).max(0.0))
+}
+
 /// Runs `case` (its shared include at `common`) and writes the report folder
 /// `out`: case.toml, channels.csv, summary.csv, the plots and kinematics.png.
 /// A run that fails part-way still writes the channels it computed.
 pub fn run_and_report(case: &PedestrianCase, common: &Path, out: &Path) -> Result<Report, String> {
     let title = format!("{}: kinematics", case.name());
     let channels = run_case(&case.to_toml(&common.to_string_lossy()), out, Some(&title))?;
-    let (v0, a) = (case.speed_kmh / 3.6, case.braking_g * G);
-    let results = evaluate(&channels, |t| (v0 - a * t).max(0.0))?;
+    let results = evaluate_case(case, &channels)?;
     let rows = summary_rows(&results);
     report::write_summary_csv(&out.join("summary.csv"), &rows).map_err(|e| e.to_string())?;
     write_plots(out, &case.name(), &results)?;

@@ -7,6 +7,17 @@ use crate::simulate::Channels;
 use crate::{assemble, model, simulate};
 use std::path::Path;
 
+/// Writes `case_toml` as `out/case.toml`, then loads and assembles it;
+/// nothing else is written (a study runs the system and keeps the criteria).
+pub fn assemble_case(case_toml: &str, out: &Path) -> Result<assemble::System, String> {
+    let case_path = out.join("case.toml");
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
+    report::write_atomically(&case_path, case_toml.as_bytes())
+        .map_err(|e| format!("{}: cannot write: {e}", case_path.display()))?;
+    let loaded = model::load_case(&case_path).map_err(|e| e.to_string())?;
+    assemble::assemble(&loaded).map_err(|e| e.to_string())
+}
+
 /// Writes `case_toml` as `out/case.toml`, runs it and writes
 /// `out/channels.csv`; with `kinematics_title`, also `out/kinematics.png`
 /// (snapshots every 20 ms). Returns the channels.

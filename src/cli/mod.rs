@@ -2,10 +2,11 @@
 
 pub mod certify;
 pub mod criteria;
-pub mod data_root;
+mod data_root;
 pub mod occupant;
 pub mod pedestrian;
 pub mod run;
+pub mod study;
 
 use clap::{Parser, Subcommand};
 
@@ -29,6 +30,8 @@ enum Command {
     Occupant(occupant::Args),
     /// Run the Part 572 Hybrid III certification tests and judge them.
     Certify(certify::Args),
+    /// Parametric study over a base case (padding, speed, ...): study.csv, plots, summary.
+    Study(study::Args),
 }
 
 /// Runs the parsed command; the error is the one-line message to print.
@@ -39,5 +42,6 @@ pub fn execute(cli: Cli) -> Result<(), String> {
         Command::Pedestrian(args) => pedestrian::execute(args),
         Command::Occupant(args) => occupant::execute(args),
         Command::Certify(args) => certify::execute(args),
+        Command::Study(args) => study::execute(args),
     }
 }

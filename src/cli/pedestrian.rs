@@ -5,13 +5,10 @@
 use super::data_root::data_root;
 use clap::Args as ClapArgs;
 use injury_sim::cases::padding::Padding;
-use injury_sim::cases::pedestrian::{PedestrianCase, Side, PADDING_THICKNESS_M};
+use injury_sim::cases::pedestrian::{PedestrianCase, Side, COMMON, PADDING_THICKNESS_M};
 use injury_sim::cases::pedestrian_report;
 use injury_sim::report;
 use std::path::PathBuf;
-
-/// Where the shared case data lives, relative to the data root.
-const COMMON: &str = "cases/common/pedestrian_three_wheeler.toml";
 
 /// Arguments of `injury-sim pedestrian`.
 #[derive(ClapArgs, Debug)]
