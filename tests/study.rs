@@ -6,8 +6,7 @@
 //! struck, the head not yet) keep the suite fast; their values are what
 //! the pedestrian case computes, checked in tests/pedestrian.rs.
 
-use injury_sim::cases::results::Row;
-use injury_sim::study::{self, plan, Base, FactorDef, Levels, Outcome, Point, Spec, Value, BASES};
+use injury_sim::study::{self, plan, Levels, Outcome, Spec, Value, BASES};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -120,41 +119,9 @@ scale = {{ from = 0.25, to = 2.0 }}"#
     );
 }
 
-/// A stand-in for the occupant base case (being built): only its factor
-/// names matter here, so a pedestrian study naming them is told they apply
-/// to another base case.
-struct OtherBase;
-impl Base for OtherBase {
-    fn kind(&self) -> &'static str {
-        "occupant"
-    }
-    fn factors(&self) -> &'static [FactorDef] {
-        &[FactorDef {
-            name: "seat",
-            unit: "",
-            words: &["driver"],
-        }]
-    }
-    fn surfaces(&self) -> &'static [&'static str] {
-        &["knee_bolster"]
-    }
-    fn padding_thickness_m(&self) -> f64 {
-        0.05
-    }
-    fn common(&self) -> &'static str {
-        ""
-    }
-    fn check(&self, _: &Point) -> Result<(), String> {
-        Err("not runnable".into())
-    }
-    fn run(&self, _: &Point, _: &Path, _: &Path, _: bool) -> Result<Vec<Row>, String> {
-        Err("not runnable".into())
-    }
-}
-
 #[test]
 fn bad_study_files_give_one_line_errors_naming_the_field() {
-    let bases: &[&'static dyn Base] = &[BASES[0], &OtherBase];
+    let bases = BASES;
     let err = |body: &str| {
         let text = format!("base = \"pedestrian\"\n{body}");
         let e = Spec::parse(Path::new("s.toml"), &text, bases)
@@ -166,6 +133,17 @@ fn bad_study_files_give_one_line_errors_naming_the_field() {
     assert!(err("[factors]\nspeedd = [10]").contains("factors.speedd: unknown factor"));
     assert!(err("[factors]\nseat = [\"driver\"]")
         .contains("factors.seat: applies to the occupant base case, not to pedestrian"));
+    let e = Spec::parse(
+        Path::new("s.toml"),
+        "base = \"occupant\"\n[factors]\noffset = 0.3",
+        bases,
+    )
+    .err()
+    .expect("an error");
+    assert!(
+        e.contains("factors.offset: applies to the pedestrian base case, not to occupant"),
+        "{e}"
+    );
     assert!(err("[factors]\nspeed = []").contains("factors.speed: []: the list is empty"));
     assert!(
         err("[factors]\nspeed = { from = 30, to = 10, steps = 3 }").contains("the range is empty")
@@ -176,8 +154,8 @@ fn bad_study_files_give_one_line_errors_naming_the_field() {
     );
     assert!(err("[factors]\nside = [\"up\"]").contains("up: must be one of left, right"));
     assert!(
-        err("[padding.k]\nsurfaces = [\"knee_bolster\"]\nscale = 1").contains(
-            "padding.k.surfaces: 'knee_bolster' is not a surface of the pedestrian base case"
+        err("[padding.k]\nsurfaces = [\"driver_knee_zone\"]\nscale = 1").contains(
+            "padding.k.surfaces: 'driver_knee_zone' is not a surface of the pedestrian base case"
         )
     );
     assert!(err("[padding.k]\nsurfaces = [\"roof_rail\"]").contains("padding.k.scale: missing"));

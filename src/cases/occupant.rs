@@ -28,6 +28,9 @@ pub const DEFAULT_DURATION_S: f64 = 0.2;
 pub const TIME_STEP: f64 = 2e-5;
 /// A measured pulse may differ from `--speed` by this fraction of Δv.
 pub const SPEED_TOLERANCE: f64 = 0.05;
+/// A data file every occupant case includes, relative to the data root (the
+/// CLI finds the root by it).
+pub const COMMON: &str = "cases/common/occupant_three_wheeler.toml";
 /// The padding characteristic `--padding` uses (interior.toml).
 pub const PADDING_CHARACTERISTIC: &str = "interior_padding";
 /// Default thickness of that layer, m (interior.toml: the table's thickness).

@@ -173,7 +173,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         let f = femur(&fz, DurationMode::Cumulative).map_err(err("femur"))?;
         let p = f.peak_compression;
         rows.push(rated(
-            format!("femur compression {side}"),
+            format!("femur force {side}"),
             (p.value / 1000.0, p.time),
             "kN",
             (FMVSS208_FEMUR_LIMIT / 1000.0, "FMVSS 208 S6.5"),

@@ -5,16 +5,13 @@
 use super::data_root::data_root;
 use clap::Args as ClapArgs;
 use injury_sim::cases::occupant::{
-    Belt, CrashPulse, OccupantCase, Seat, DEFAULT_DURATION_S, DEFAULT_PULSE_DURATION_S,
+    Belt, CrashPulse, OccupantCase, Seat, COMMON, DEFAULT_DURATION_S, DEFAULT_PULSE_DURATION_S,
     PADDING_THICKNESS_M,
 };
 use injury_sim::cases::occupant_report;
 use injury_sim::cases::padding::Padding;
 use injury_sim::report;
 use std::path::PathBuf;
-
-/// A data file every occupant case includes (finds the data root).
-const PROBE: &str = "cases/common/occupant_three_wheeler.toml";
 
 /// Arguments of `injury-sim occupant`.
 #[derive(ClapArgs, Debug)]
@@ -66,7 +63,7 @@ pub fn execute(args: Args) -> Result<(), String> {
         duration_s: args.duration,
     };
     case.check()?;
-    let root = data_root(PROBE)?;
+    let root = data_root(COMMON)?;
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));

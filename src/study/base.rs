@@ -3,6 +3,7 @@
 //! the case at one plan point. A new base case is one [`Base`] impl and one
 //! entry in [`BASES`].
 
+use super::occupant::Occupant;
 use super::pedestrian::Pedestrian;
 use crate::cases::padding::Padding;
 use crate::cases::results::Row;
@@ -84,4 +85,4 @@ pub trait Base: Sync {
 }
 
 /// Every base case a study file can name.
-pub const BASES: &[&dyn Base] = &[&Pedestrian];
+pub const BASES: &[&dyn Base] = &[&Pedestrian, &Occupant];

@@ -8,6 +8,7 @@
 
 pub mod base;
 pub mod merge;
+mod occupant;
 mod pedestrian;
 pub mod plan;
 pub mod plots;
