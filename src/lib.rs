@@ -2,7 +2,8 @@
 //!
 //! Data flows one way (see DESIGN.md): input files → [`model`] (serde types,
 //! validation) → [`assemble`] (immutable [`dynamics::Model`]) → [`dynamics`]
-//! (mutable state, stepping) with [`contact`] forces → [`sensors`] (channels)
+//! (mutable state, stepping) with [`contact`] and [`restraint`] (belt) forces
+//! → [`sensors`] (channels)
 //! → [`signal`] / [`criteria`] → [`report`].
 
 pub mod assemble;
@@ -14,6 +15,7 @@ pub mod dynamics;
 pub mod model;
 pub mod motion;
 pub mod report;
+pub mod restraint;
 pub mod sensors;
 pub mod signal;
 pub mod simulate;

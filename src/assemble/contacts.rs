@@ -91,7 +91,8 @@ pub fn build(
     })
 }
 
-fn characteristics(
+/// Every `[[characteristic]]` as one side of a force law, by name.
+pub(super) fn characteristics(
     case: &CaseFile,
 ) -> Result<BTreeMap<String, (Side, &Characteristic)>, ModelError> {
     let mut out = BTreeMap::new();
@@ -132,7 +133,8 @@ fn characteristics(
     Ok(out)
 }
 
-fn lookup(
+/// The characteristic called `name`, or an error naming `field` of `file`.
+pub(super) fn lookup(
     chars: &BTreeMap<String, (Side, &Characteristic)>,
     name: &str,
     file: &Path,

@@ -1,8 +1,9 @@
 //! Input → runnable system: the body tree in topological order, contact
-//! surfaces and pairs with compiled force laws, sensors, prescribed motion
-//! and run settings. Names are resolved here into typed indices; every error
+//! surfaces and pairs with compiled force laws, belts, sensors, prescribed
+//! motion and run settings. Names are resolved here into typed indices; every error
 //! names the file, field and value.
 
+mod belts;
 mod contacts;
 mod sensors;
 mod tree;
@@ -11,6 +12,7 @@ use crate::contact::set::ContactModel;
 use crate::dynamics::{Model, State};
 use crate::model::{CaseFile, ModelError};
 use crate::motion::{KinematicBody, Pulse, VelocityProfile};
+use crate::restraint::BeltModel;
 use crate::sensors::Sensor;
 use nalgebra::{Isometry3, Translation3, Vector3};
 use std::path::PathBuf;
@@ -33,6 +35,7 @@ pub struct System {
     pub model: Model,
     pub initial: State,
     pub contact: ContactModel,
+    pub belts: Vec<BeltModel>,
     pub kinematics: Vec<KinematicBody>,
     pub pulse: Option<Pulse>,
     pub sensors: Vec<Sensor>,
@@ -46,13 +49,17 @@ pub fn assemble(case: &CaseFile) -> Result<System, ModelError> {
     let kinematics = case.kinematics.iter().map(kinematic).collect();
     let contact = contacts::build(case, &model, &kinematics_names(case), run.time_step)?;
     run.stop = stop_rule(case, &contact)?;
-    let mut sensors = sensors::build(case, &model, &contact)?;
-    set_gauge_lengths(&model, &initial, &mut sensors);
+    let mut at_start = crate::dynamics::Data::new(&model);
+    crate::dynamics::kinematics::forward(&model, &initial, &mut at_start);
+    let belts = belts::build(case, &model, &at_start.pose)?;
+    let mut sensors = sensors::build(case, &model, &contact, &belts)?;
+    set_gauge_lengths(&at_start, &mut sensors);
     let pulse = case.pulse.as_ref().map(pulse);
     Ok(System {
         model,
         initial,
         contact,
+        belts,
         kinematics,
         pulse,
         sensors,
@@ -155,10 +162,9 @@ fn pulse(p: &crate::model::Pulse) -> Pulse {
     }
 }
 
-/// Gives each displacement gauge its length at the initial configuration.
-fn set_gauge_lengths(model: &Model, initial: &State, sensors: &mut [Sensor]) {
-    let mut data = crate::dynamics::Data::new(model);
-    crate::dynamics::kinematics::forward(model, initial, &mut data);
+/// Gives each displacement gauge its length at the initial configuration
+/// (`data`: the kinematics of the initial state).
+fn set_gauge_lengths(data: &crate::dynamics::Data, sensors: &mut [Sensor]) {
     for s in sensors {
         if let crate::sensors::SensorKind::Displacement {
             a,
@@ -166,7 +172,7 @@ fn set_gauge_lengths(model: &Model, initial: &State, sensors: &mut [Sensor]) {
             initial_length,
         } = &mut s.kind
         {
-            *initial_length = (a.world(&data) - b.world(&data)).norm();
+            *initial_length = (a.world(data) - b.world(data)).norm();
         }
     }
 }

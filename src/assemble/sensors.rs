@@ -3,6 +3,7 @@
 use crate::contact::set::ContactModel;
 use crate::dynamics::{JointType, Model};
 use crate::model::{self, CaseFile, ModelError};
+use crate::restraint::BeltModel;
 use crate::sensors::{LoadSide, Marker, Sensor, SensorKind};
 use nalgebra::Point3;
 
@@ -11,6 +12,7 @@ pub fn build(
     case: &CaseFile,
     model: &Model,
     contact: &ContactModel,
+    belts: &[BeltModel],
 ) -> Result<Vec<Sensor>, ModelError> {
     let mut out: Vec<Sensor> = Vec::new();
     for s in &case.sensors {
@@ -99,6 +101,20 @@ pub fn build(
                     .filter(|&k| contact.pairs[k].group == g)
                     .collect();
                 SensorKind::ContactForce { pairs }
+            }
+            model::SensorKind::Belt { belt } => {
+                let i = belts.iter().position(|b| &b.name == belt).ok_or_else(|| {
+                    ModelError::invalid(
+                        &s.file,
+                        format!("sensor '{}' belt", s.name),
+                        belt,
+                        "no [[belt]] of that name",
+                    )
+                })?;
+                SensorKind::Belt {
+                    belt: i,
+                    segments: belts[i].initial_length.len(),
+                }
             }
             model::SensorKind::Displacement {
                 body_a,

@@ -277,7 +277,9 @@ fn recall(previous: &[Remembered], c: &ContactPoint) -> History {
         .map_or(History::default(), |(_, h)| h)
 }
 
-fn add_force(f_ext: &mut [Vector6<f64>], frame: Frame, p: &Vector3<f64>, f: &Vector3<f64>) {
+/// Adds force `f` acting at world point `p` to the body of `frame` (the world and
+/// kinematic bodies take no force).
+pub(crate) fn add_force(f_ext: &mut [Vector6<f64>], frame: Frame, p: &Vector3<f64>, f: &Vector3<f64>) {
     if let Frame::Body(b) = frame {
         f_ext[b] += force_at(p, f);
     }

@@ -73,6 +73,7 @@ fn tag_file(case: &mut CaseFile, path: &Path) {
     }
     case.contacts.iter_mut().for_each(|x| x.file = f());
     case.sensors.iter_mut().for_each(|x| x.file = f());
+    case.belts.iter_mut().for_each(|x| x.file = f());
 }
 
 /// Appends `later`'s elements; its run control and pulse win over earlier ones.
@@ -90,6 +91,7 @@ fn merge(into: &mut CaseFile, later: CaseFile) {
     into.surfaces.extend(later.surfaces);
     into.contacts.extend(later.contacts);
     into.sensors.extend(later.sensors);
+    into.belts.extend(later.belts);
 }
 
 /// Applies `[override.<kind>.<name>]` tables of the file `path`.
@@ -118,6 +120,7 @@ fn apply_overrides(
                 "joint" => patch(&mut case.joints, name, fields, path, &field),
                 "kinematic" => patch(&mut case.kinematics, name, fields, path, &field),
                 "sensor" => patch(&mut case.sensors, name, fields, path, &field),
+                "belt" => patch(&mut case.belts, name, fields, path, &field),
                 "surface" => {
                     let done = patch(&mut case.surfaces, name, fields, path, &field);
                     if fields.contains_key("file") {
@@ -133,7 +136,7 @@ fn apply_overrides(
                         path,
                         "override",
                         kind,
-                        "unknown kind (characteristic, body, joint, kinematic, surface, sensor)",
+                        "unknown kind (characteristic, body, joint, kinematic, surface, sensor, belt)",
                     ))
                 }
             }?;

@@ -33,6 +33,8 @@ pub struct CaseFile {
     pub contacts: Vec<Contact>,
     #[serde(default, rename = "sensor")]
     pub sensors: Vec<Sensor>,
+    #[serde(default, rename = "belt")]
+    pub belts: Vec<Belt>,
     /// `[override.<kind>.<name>]` tables: fields replaced in an included element.
     #[serde(default, rename = "override")]
     pub overrides: toml::Table,
@@ -363,6 +365,83 @@ pub struct Contact {
     pub file: PathBuf,
 }
 
+/// A multibody seat belt: webbing along a path of points on the world (the
+/// vehicle in occupant cases) and on bodies, cut into massless segments
+/// between consecutive points. `characteristic` names a `[[characteristic]]`
+/// whose loading rows are [strain (-), force (N)]; its `damping` is N per
+/// unit strain rate.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Belt {
+    pub name: String,
+    pub characteristic: String,
+    /// Coulomb coefficient between webbing and every slip point (a point may override it).
+    pub friction: f64,
+    /// Webbing beyond the initial path length, m (negative: pre-strained),
+    /// shared by the segments in proportion to their length.
+    #[serde(default)]
+    pub slack: f64,
+    /// The webbing path in order; the first and last points are the ends.
+    pub points: Vec<BeltPoint>,
+    pub retractor: Option<Retractor>,
+    #[serde(skip)]
+    pub file: PathBuf,
+}
+
+/// A point of a belt path.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct BeltPoint {
+    /// "world" or a body name.
+    pub on: String,
+    /// Coordinates in that body's frame (world: vehicle frame), m.
+    pub point: Vec3,
+    /// Friction coefficient here, instead of the belt's.
+    pub friction: Option<f64>,
+    /// The webbing cannot slide through this point.
+    #[serde(default)]
+    pub tied: bool,
+}
+
+/// Which end of the belt path a retractor sits at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BeltEnd {
+    First,
+    Last,
+}
+
+/// An emergency-locking retractor at one end of a belt.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Retractor {
+    pub end: BeltEnd,
+    /// Rewind force while unlocked, N.
+    pub spring: f64,
+    /// Vehicle-sensitive lock: the reel locks once the crash pulse magnitude reaches this, m/s².
+    pub lock_acceleration: f64,
+    /// Webbing paid out (at the spring force) after the lock before the reel holds, m.
+    #[serde(default)]
+    pub film_spool: f64,
+    /// Load-limiter force plateau, N.
+    pub load_limit: Option<f64>,
+    /// Payout the load limiter allows before it is blocked, m (default: unlimited).
+    pub load_limit_stroke: Option<f64>,
+    pub pretension: Option<Pretension>,
+}
+
+/// A pretensioner: pulls in webbing from `time` on.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pretension {
+    /// Firing time, s.
+    pub time: f64,
+    /// Largest pull-in, m.
+    pub pull_in: f64,
+    /// Largest pulling force, N.
+    pub force: f64,
+}
+
 /// A measuring device. (Unknown fields are rejected by the flattened kind.)
 #[derive(Debug, Clone, Deserialize, Serialize)]
 pub struct Sensor {
@@ -414,6 +493,9 @@ pub enum SensorKind {
         #[serde(default)]
         point: Vec3,
     },
+    /// Tension of each segment of a belt (segment k joins points k and k+1), N,
+    /// and the webbing paid out of its retractor, m.
+    Belt { belt: String },
 }
 
 /// The side of a load cell whose load is reported (SAE J211: the part above the cell).
@@ -444,4 +526,4 @@ macro_rules! element {
         }
     )*};
 }
-element!(Characteristic, Body, Joint, KinematicBody, Surface, Sensor);
+element!(Characteristic, Body, Joint, KinematicBody, Surface, Sensor, Belt);

@@ -51,6 +51,62 @@ pub fn validate(case: &CaseFile) -> Result<(), ModelError> {
             non_negative(&c.file, "contact.friction", mu)?;
         }
     }
+    for b in &case.belts {
+        belt(b)?;
+    }
+    Ok(())
+}
+
+/// Belt numbers: a path of at least two finite points, friction ≥ 0, a
+/// retractor whose forces are in the order spring < pretensioner, load limiter.
+/// (Body and characteristic names are resolved when the belt is assembled.)
+fn belt(b: &Belt) -> Result<(), ModelError> {
+    let f = |n: &str| format!("belt '{}' {n}", b.name);
+    if b.points.len() < 2 {
+        return Err(ModelError::invalid(
+            &b.file,
+            f("points"),
+            b.points.len(),
+            "a belt needs at least two points",
+        ));
+    }
+    non_negative(&b.file, &f("friction"), b.friction)?;
+    if !b.slack.is_finite() {
+        return Err(ModelError::invalid(&b.file, f("slack"), b.slack, "must be finite"));
+    }
+    for (i, p) in b.points.iter().enumerate() {
+        finite3(&b.file, &f(&format!("points[{i}].point")), &p.point)?;
+        if let Some(mu) = p.friction {
+            non_negative(&b.file, &f(&format!("points[{i}].friction")), mu)?;
+        }
+    }
+    let Some(r) = &b.retractor else { return Ok(()) };
+    positive(&b.file, &f("retractor.spring"), r.spring)?;
+    non_negative(&b.file, &f("retractor.lock_acceleration"), r.lock_acceleration)?;
+    non_negative(&b.file, &f("retractor.film_spool"), r.film_spool)?;
+    let above_spring = |field: &str, x: f64| {
+        if x.is_finite() && x > r.spring {
+            Ok(())
+        } else {
+            Err(ModelError::invalid(
+                &b.file,
+                f(field),
+                x,
+                format!("must be finite and above the retractor spring force ({} N)", r.spring),
+            ))
+        }
+    };
+    if let Some(l) = r.load_limit {
+        above_spring("retractor.load_limit", l)?;
+    }
+    if let Some(s) = r.load_limit_stroke {
+        positive(&b.file, &f("retractor.load_limit_stroke"), s)?;
+    }
+    if let Some(p) = &r.pretension {
+        non_negative(&b.file, &f("retractor.pretension.time"), p.time)?;
+        positive(&b.file, &f("retractor.pretension.pull_in"), p.pull_in)?;
+        above_spring("retractor.pretension.force", p.force)?;
+    }
     Ok(())
 }
 

@@ -1,5 +1,5 @@
 //! Sensors, evaluated after the dynamics of a step: accelerometers, load
-//! cells, displacement gauges and position markers. Dummy channels are given
+//! cells, displacement gauges, position markers and belt forces. Dummy channels are given
 //! in the part's SAE J211 axes (x forward, y right, z down), i.e. the body
 //! frame's (x, −y, −z), since body frames here are x forward, y left, z up.
 
@@ -7,6 +7,7 @@ use crate::dynamics::joint::quat;
 use crate::dynamics::model::BodyId;
 use crate::dynamics::spatial::{bottom, point_acceleration, top};
 use crate::dynamics::{Data, JointType, Model, State};
+use crate::restraint::BeltState;
 use nalgebra::{Isometry3, Point3, Vector3};
 
 /// Which side of a load cell the reported load acts on.
@@ -53,6 +54,12 @@ pub enum SensorKind {
     ContactForce {
         pairs: Vec<usize>,
     },
+    /// Segment tensions and retractor payout of belt `belt` (index in the
+    /// system's belts), which has `segments` segments.
+    Belt {
+        belt: usize,
+        segments: usize,
+    },
 }
 
 /// What sensors read from: the step's kinematics and forces.
@@ -62,6 +69,8 @@ pub struct Readout<'a> {
     pub data: &'a Data,
     /// Force on side A of each contact pair, N.
     pub pair_force: &'a [Vector3<f64>],
+    /// State of each belt.
+    pub belts: &'a [BeltState],
     /// Gravity (accelerometers report acceleration relative to an inertial
     /// frame, excluding gravity).
     pub gravity: Vector3<f64>,
@@ -112,6 +121,13 @@ impl Sensor {
             SensorKind::ContactForce { .. } => {
                 let mut c = named(&["fx", "fy", "fz"], "N");
                 c.push(format!("{n}_f (N)"));
+                c
+            }
+            SensorKind::Belt { segments, .. } => {
+                let mut c: Vec<String> = (1..=segments)
+                    .map(|k| format!("{n}_seg{k}_force (N)"))
+                    .collect();
+                c.push(format!("{n}_payout (m)"));
                 c
             }
         }
@@ -185,6 +201,11 @@ impl Sensor {
             SensorKind::ContactForce { pairs } => {
                 let f: Vector3<f64> = pairs.iter().map(|&k| r.pair_force[k]).sum();
                 out.extend([f.x, f.y, f.z, f.norm()]);
+            }
+            SensorKind::Belt { belt, segments } => {
+                let b = &r.belts[*belt];
+                out.extend((0..*segments).map(|k| b.tension(k)));
+                out.push(b.payout());
             }
         }
     }

@@ -1,9 +1,13 @@
 //! The energy account of a run: kinetic + potential + stored elastic +
 //! dissipated − external work stays equal to the initial energy, up to the
-//! integrator's error, which the balance column shows.
+//! integrator's error, which the balance column shows. Belts book their
+//! webbing and retractor-spring energy as elastic, slip friction,
+//! hysteresis, damping and load limiters as dissipated, pretensioners as
+//! external work.
 
 use crate::assemble::System;
 use crate::contact::set::ContactTotals;
+use crate::restraint::BeltTotals;
 use crate::dynamics::spatial::point_velocity;
 use crate::dynamics::{resistance, Data, State};
 use nalgebra::{Point3, Vector3};
@@ -14,11 +18,12 @@ pub struct Energy {
     pub kinetic: f64,
     /// Gravitational potential energy, zero at the world origin.
     pub potential: f64,
-    /// Stored in joint resistances and deflected contacts.
+    /// Stored in joint resistances, deflected contacts and belts.
     pub elastic: f64,
-    /// Lost to damping, friction and hysteresis so far.
+    /// Lost to damping, friction and hysteresis so far (from t = 0 on).
     pub dissipated: f64,
-    /// Done on the system by prescribed motion (moving surfaces, crash pulse) so far.
+    /// Done on the system by prescribed motion (moving surfaces, crash
+    /// pulse) and pretensioners so far.
     pub external: f64,
     /// kinetic + potential + elastic at t = 0.
     pub initial_total: f64,
@@ -48,14 +53,15 @@ impl Energy {
         state: &State,
         data: &Data,
         contact: &ContactTotals,
+        belts: &BeltTotals,
         joint_power: f64,
         field: &Vector3<f64>,
     ) {
         let model = &system.model;
         let g = &system.run.gravity;
         let dt = system.run.time_step;
-        self.dissipated += self.pending.0 + contact.hysteresis_loss;
-        self.external += self.pending.1;
+        self.dissipated += self.pending.0 + contact.hysteresis_loss + belts.dissipated;
+        self.external += self.pending.1 + belts.external;
         self.kinetic = data.kinetic_energy();
         let mut pulse_power = 0.0;
         self.potential = 0.0;
@@ -64,10 +70,14 @@ impl Energy {
             self.potential -= b.mass * g.dot(&c);
             pulse_power += b.mass * (field - g).dot(&point_velocity(&data.vel[i], &c));
         }
-        self.elastic = resistance::elastic_energy(model, state) + contact.stored;
+        self.elastic = resistance::elastic_energy(model, state) + contact.stored + belts.stored;
         if state.t == 0.0 {
-            // The run's first step (t = step · dt is exactly zero only there).
+            // The run's first step (t = step · dt is exactly zero only there):
+            // what its force evaluation moved (e.g. a retractor winding in
+            // slack) is part of the initial state, not of the run.
             self.initial_total = self.kinetic + self.potential + self.elastic;
+            self.dissipated = 0.0;
+            self.external = 0.0;
         }
         self.pending = (
             -(contact.dissipative_power + joint_power) * dt,

@@ -1,6 +1,6 @@
 //! The run loop: one step reads top to bottom like the physics —
-//! kinematics, contact forces, joint resistance, accelerations, sensors,
-//! integration — and the energy account that checks it.
+//! kinematics, contact forces, belt forces, joint resistance,
+//! accelerations, sensors, integration — and the energy account that checks it.
 
 mod energy;
 mod frames;
@@ -12,6 +12,7 @@ pub use observer::Observer;
 use crate::assemble::System;
 use crate::contact::set::ContactState;
 use crate::dynamics::{aba, integrate, kinematics, resistance, Data};
+use crate::restraint;
 use crate::sensors::Readout;
 use frames::Frames;
 use nalgebra::Vector3;
@@ -58,6 +59,7 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
     let mut state = system.initial.clone();
     let mut data = Data::new(model);
     let mut contact_state = ContactState::new(&system.contact);
+    let mut belt_states = restraint::new_states(&system.belts);
     let mut energy = Energy::default();
     let mut channels = Channels {
         names: column_names(system),
@@ -77,10 +79,20 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
             let what = if step == 0 { "initial penetration" } else { "penetration" };
             failure(t, format!("{what} of '{a}' into '{b}' is {:.4} m, deeper than its characteristic allows ({:.4} m)", e.depth, e.limit), &channels)
         })?;
+        let pulse = pulse_acceleration(system, t);
+        let belts = restraint::apply(
+            &system.belts,
+            &mut belt_states,
+            &frames,
+            t,
+            pulse.norm(),
+            dt,
+            &mut data.f_ext,
+        );
         let joint_power = resistance::apply(model, &state, &mut data.tau);
-        let field = field(system, t);
+        let field = settings.gravity - pulse;
         aba::accelerations(model, &mut data, &field);
-        energy.account(system, &state, &data, &contact, joint_power, &field);
+        energy.account(system, &state, &data, &contact, &belts, joint_power, &field);
         if step % settings.output_every == 0 {
             let mut row = vec![t];
             let readout = Readout {
@@ -88,6 +100,7 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
                 state: &state,
                 data: &data,
                 pair_force: &contact_state.pair_force,
+                belts: &belt_states,
                 gravity: settings.gravity,
             };
             for s in &system.sensors {
@@ -121,14 +134,13 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
     Ok(channels)
 }
 
-/// Uniform acceleration field on every body: gravity, minus the vehicle's
-/// acceleration in vehicle-frame cases.
-fn field(system: &System, t: f64) -> Vector3<f64> {
-    let pulse = system
+/// The vehicle's acceleration in vehicle-frame cases (zero otherwise). The
+/// uniform field on every body is gravity minus it.
+fn pulse_acceleration(system: &System, t: f64) -> Vector3<f64> {
+    system
         .pulse
         .as_ref()
-        .map_or(Vector3::zeros(), |p| p.acceleration(t));
-    system.run.gravity - pulse
+        .map_or(Vector3::zeros(), |p| p.acceleration(t))
 }
 
 fn column_names(system: &System) -> Vec<String> {

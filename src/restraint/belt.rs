@@ -1,0 +1,252 @@
+//! One belt: the compiled path and its per-run state, and the step that
+//! moves webbing quasi-statically (capstan slip at the points, payout at
+//! the retractor) and applies the segment tensions to the bodies.
+
+use super::retractor::{RetractorModel, RetractorState};
+use super::root::decreasing_root;
+use super::segment::Segment;
+use super::BeltTotals;
+use crate::contact::characteristic::{ContactLaw, History};
+use crate::contact::set::{add_force, Frame, FrameMotion};
+use nalgebra::{Point3, Vector3, Vector6};
+
+/// Largest share of a segment's webbing one update may move out of it
+/// (keeps every segment's webbing positive).
+const MAX_TRANSFER: f64 = 0.999;
+
+/// A point of the webbing path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeltPoint {
+    /// The world (vehicle) or a body.
+    pub frame: Frame,
+    /// Coordinates in that frame, m.
+    pub local: Point3<f64>,
+    /// Friction coefficient if the webbing slides through this point (None:
+    /// an end, or tied).
+    pub slip: Option<f64>,
+}
+
+/// A compiled belt (immutable during a run).
+#[derive(Debug, Clone)]
+pub struct BeltModel {
+    pub name: String,
+    /// Webbing force against strain, with unloading, hysteresis and damping
+    /// (N per unit strain rate).
+    pub law: ContactLaw,
+    pub points: Vec<BeltPoint>,
+    /// Segment lengths at the initial configuration, m.
+    pub initial_length: Vec<f64>,
+    /// Webbing in each segment at the start (its length share plus slack), m.
+    pub initial_rest: Vec<f64>,
+    pub retractor: Option<RetractorModel>,
+}
+
+/// What one belt remembers during a run.
+#[derive(Debug, Clone)]
+pub struct BeltState {
+    segments: Vec<Segment>,
+    /// World positions of the points this step (reused buffer).
+    world: Vec<Vector3<f64>>,
+    retractor: RetractorState,
+}
+
+impl BeltState {
+    /// The belt at rest in its initial configuration: each segment on its
+    /// loading curve at its initial strain.
+    pub fn new(model: &BeltModel) -> Self {
+        let segments = model
+            .initial_length
+            .iter()
+            .zip(&model.initial_rest)
+            .map(|(&length, &rest)| {
+                let strain = length / rest - 1.0;
+                let mut s = Segment {
+                    length,
+                    last_length: length,
+                    history: History {
+                        deflection: strain,
+                        force: model.law.loading.eval(strain).max(0.0),
+                        ..History::default()
+                    },
+                    ..Segment::default()
+                };
+                s.set_rest(&model.law, rest);
+                s
+            })
+            .collect();
+        BeltState {
+            segments,
+            world: vec![Vector3::zeros(); model.points.len()],
+            retractor: RetractorState::default(),
+        }
+    }
+
+    /// Tension of segment `k` (joining points k and k+1) this step, N.
+    pub fn tension(&self, k: usize) -> f64 {
+        self.segments[k].tension
+    }
+
+    /// Webbing pulled out of the retractor so far, m (0 without one).
+    pub fn payout(&self) -> f64 {
+        self.retractor.payout
+    }
+
+    /// One step: geometry, tensions at the webbing of the previous step,
+    /// quasi-static webbing motion (a symmetric Gauss–Seidel sweep over the
+    /// slip points and the retractor), damping, forces onto the bodies.
+    pub fn step(
+        &mut self,
+        model: &BeltModel,
+        motion: &impl FrameMotion,
+        t: f64,
+        pulse: f64,
+        dt: f64,
+        f_ext: &mut [Vector6<f64>],
+    ) -> BeltTotals {
+        let law = &model.law;
+        let mut e = BeltTotals::default();
+        for (w, p) in self.world.iter_mut().zip(&model.points) {
+            *w = (motion.pose(p.frame) * p.local).coords;
+        }
+        // Stretch at fixed webbing: the bodies' work; hysteresis loses part of it.
+        for (k, s) in self.segments.iter_mut().enumerate() {
+            let d = self.world[k + 1] - self.world[k];
+            s.length = d.norm();
+            s.dir = if s.length > 0.0 { d / s.length } else { Vector3::zeros() };
+            let before = s.energy;
+            s.set_rest(law, s.rest);
+            s.stretched_by = s.force - s.history.force;
+            e.dissipated += s.damping * (s.length - s.last_length);
+            if law.unloading.is_some() {
+                let work = 0.5 * (s.history.force + s.force) * (s.length - s.last_length);
+                e.dissipated += work - (s.energy - before);
+            }
+        }
+        if let Some(r) = &model.retractor {
+            self.retractor.trigger(r, t, pulse);
+        }
+        let n = model.points.len();
+        let reel_at = model.retractor.as_ref().map(|r| if r.at_first { 0 } else { n - 1 });
+        for j in (0..n).chain((0..n).rev()) {
+            if let (Some(r), true) = (&model.retractor, reel_at == Some(j)) {
+                let (lost, input) = self.reel(law, r);
+                e.dissipated += lost;
+                e.external += input;
+            } else if let Some(mu) = model.points[j].slip {
+                e.dissipated += self.slip(law, j, mu);
+            }
+        }
+        for s in self.segments.iter_mut() {
+            let rate = (s.strain - s.history.deflection) / dt;
+            s.tension = if s.strain > 0.0 {
+                (s.force + law.damping * rate).max(0.0)
+            } else {
+                0.0
+            };
+            s.damping = s.tension - s.force;
+            s.history = History {
+                deflection: s.strain,
+                force: s.force,
+                ..History::default()
+            };
+            s.last_length = s.length;
+            e.stored += s.energy;
+        }
+        if let Some(r) = &model.retractor {
+            e.stored += r.spring * self.retractor.payout;
+        }
+        for (k, s) in self.segments.iter().enumerate() {
+            if s.tension > 0.0 {
+                let f = s.dir * s.tension;
+                add_force(f_ext, model.points[k].frame, &self.world[k], &f);
+                add_force(f_ext, model.points[k + 1].frame, &self.world[k + 1], &(-f));
+            }
+        }
+        e
+    }
+
+    /// Slides webbing through point `j` (between segments j−1 and j) until
+    /// the tension ratio is at most e^(μθ), θ the turning angle of the path
+    /// there (capstan law; a point sticks below that ratio). Returns the
+    /// friction work, J: the energy the move released at fixed geometry,
+    /// less the share that the step's point motion put in at the previous
+    /// step's webbing (see [`explicit_overshoot`]).
+    fn slip(&mut self, law: &ContactLaw, j: usize, mu: f64) -> f64 {
+        let (a, b) = (j - 1, j);
+        let cos = self.segments[a].dir.dot(&self.segments[b].dir).clamp(-1.0, 1.0);
+        let ratio = (mu * cos.acos()).exp();
+        let (ta, tb) = (self.segments[a].force, self.segments[b].force);
+        // Webbing flows from the slack side (`from`) to the taut side (`to`).
+        let (from, to) = if tb > ratio * ta {
+            (a, b)
+        } else if ta > ratio * tb {
+            (b, a)
+        } else {
+            return 0.0;
+        };
+        let (sf, st) = (self.segments[from], self.segments[to]);
+        let moved = decreasing_root(
+            |y| st.tension_at(law, st.rest + y) - ratio * sf.tension_at(law, sf.rest - y),
+            0.0,
+            MAX_TRANSFER * sf.rest,
+        );
+        let before = sf.energy + st.energy;
+        self.segments[from].set_rest(law, sf.rest - moved);
+        self.segments[to].set_rest(law, st.rest + moved);
+        let released = before - self.segments[from].energy - self.segments[to].energy;
+        released - explicit_overshoot(moved, st.stretched_by - sf.stretched_by)
+    }
+
+    /// Pays webbing out of (or winds it into) the retractor until the end
+    /// segment's tension meets the retractor's force law. Of the energy the
+    /// webbing gave the reel at fixed geometry (less the explicit overshoot,
+    /// see [`explicit_overshoot`]), the spring stores spring ×
+    /// payout; returns the rest as (lost: load limiter, spring winding slack
+    /// in; put in: pretensioner), J.
+    fn reel(&mut self, law: &ContactLaw, r: &RetractorModel) -> (f64, f64) {
+        let k = if r.at_first { 0 } else { self.segments.len() - 1 };
+        let s = self.segments[k];
+        let p0 = self.retractor.payout;
+        let at = |p: f64| s.tension_at(law, s.rest + p - p0);
+        let (levels, count) = self.retractor.levels(r);
+        let p_min = p0 - MAX_TRANSFER * s.rest;
+        // The payout at which the segment goes slack: tension zero beyond it.
+        let p_slack = p0 + (s.length - s.rest).max(0.0);
+        let mut lo = p_min;
+        let mut payout = p_min;
+        for (i, &(until, force)) in levels[..count].iter().enumerate() {
+            let until = until.max(p_min);
+            if i > 0 && at(lo) <= force {
+                payout = lo;
+                break;
+            }
+            if until.is_finite() && at(until) > force {
+                lo = until;
+                continue;
+            }
+            let hi = if until.is_finite() { until } else { p_slack.max(lo) };
+            payout = decreasing_root(|p| at(p) - force, lo, hi);
+            break;
+        }
+        let before = s.energy;
+        self.segments[k].set_rest(law, s.rest + payout - p0);
+        self.retractor.settle(payout);
+        let taken = before - self.segments[k].energy - explicit_overshoot(payout - p0, s.stretched_by);
+        let rest = taken - r.spring * (payout - p0);
+        (rest.max(0.0), (-rest).max(0.0))
+    }
+}
+
+/// The part of a quasi-static webbing move's released energy that the
+/// explicit step never put in: the points moved during the step under the
+/// previous step's tensions, but the move starts from the tensions at the
+/// new positions with the old webbing, `stretched_by` (N) higher in the
+/// direction that drives the move. Releasing them over `moved` (m) gives
+/// back ½·moved·stretched_by more than the bodies did; without this
+/// correction steady sliding or paying out would book ½·k·(v·dt)² of
+/// spurious loss per step. A jump at fixed geometry (a pretensioner firing)
+/// has no overshoot and is booked exactly.
+#[inline]
+fn explicit_overshoot(moved: f64, stretched_by: f64) -> f64 {
+    0.5 * moved * stretched_by
+}
