@@ -32,7 +32,9 @@ fn sled_table() -> Vec<[f64; 2]> {
 
 /// Force of a piecewise-linear table at x (the table's own interpolation).
 fn table_force(t: &[[f64; 2]], x: f64) -> f64 {
-    let i = (1..t.len() - 1).find(|&i| x < t[i][0]).unwrap_or(t.len() - 1);
+    let i = (1..t.len() - 1)
+        .find(|&i| x < t[i][0])
+        .unwrap_or(t.len() - 1);
     let (a, b) = (t[i - 1], t[i]);
     a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1])
 }
@@ -100,7 +102,10 @@ fn hanging_mass_settles_at_the_characteristic_elongation() {
     assert!((zs + z).abs() < 1e-6, "settled at {zs}, expected {}", -z);
     for k in [1, 2] {
         let t = last(&col(&c, &format!("loop_seg{k}_force (N)")));
-        assert!((t / tension - 1.0).abs() < 1e-5, "segment {k}: {t} N vs {tension} N");
+        assert!(
+            (t / tension - 1.0).abs() < 1e-5,
+            "segment {k}: {t} N vs {tension} N"
+        );
     }
     // The strain lies in the table's second segment (0.02–0.04): the test
     // exercises the non-linear curve, not just its first slope.
@@ -144,14 +149,30 @@ fn sliding_webbing_holds_the_capstan_ratio() {
     let t1 = after(&c, "rope_seg1_force (N)", 0.2);
     let t2 = after(&c, "rope_seg2_force (N)", 0.2);
     for (a, b) in t1.iter().zip(&t2) {
-        assert!((a / b / r - 1.0).abs() < 0.02, "ratio {} vs e^(μθ) = {r}", a / b);
+        assert!(
+            (a / b / r - 1.0).abs() < 0.02,
+            "ratio {} vs e^(μθ) = {r}",
+            a / b
+        );
     }
     let accel = g_expected(m1, m2, r);
     let az: Vec<f64> = after(&c, "m1_acc_az (m/s2)", 0.2);
     let mean = az.iter().sum::<f64>() / az.len() as f64;
     // SAE z points down: the falling mass reads +a.
     assert!((mean / accel - 1.0).abs() < 0.02, "a = {mean} vs {accel}");
-    assert!(last(&col(&c, "m1_z (m)")) < -0.55, "the heavy mass went down");
+    assert!(
+        last(&col(&c, "m1_z (m)")) < -0.55,
+        "the heavy mass went down"
+    );
+    // The friction work (T1 − T2 per metre slid, about 1 J here) is booked
+    // as dissipated: the energy account closes to 1 % of it.
+    let lost = last(&col(&c, "energy_dissipated (J)"));
+    let e = col(&c, "energy_balance_error (J)");
+    let worst = e.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
+    assert!(
+        lost > 0.5 && worst < 1e-2 * lost,
+        "balance error {worst} J of {lost} J"
+    );
 }
 
 fn g_expected(m1: f64, m2: f64, r: f64) -> f64 {
@@ -180,7 +201,10 @@ fn frictionless_points_carry_equal_tensions() {
     }
     let az = after(&c, "m1_acc_az (m/s2)", 0.2);
     let mean = az.iter().sum::<f64>() / az.len() as f64;
-    assert!((mean / g_expected(3.0, 1.0, 1.0) - 1.0).abs() < 0.02, "a = {mean}");
+    assert!(
+        (mean / g_expected(3.0, 1.0, 1.0) - 1.0).abs() < 0.02,
+        "a = {mean}"
+    );
 }
 
 /// Below the slip ratio the webbing sticks: m1/m2 = 1.5 < e^(0.2π) = 1.87
@@ -192,12 +216,21 @@ fn webbing_sticks_below_the_slip_ratio() {
     let z = after(&c, "m1_z (m)", 0.3);
     let spread = z.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
         - z.iter().fold(f64::INFINITY, |a, &b| a.min(b));
-    assert!(spread < 1e-7, "m1 still moves: {spread} m in the last 0.1 s");
+    assert!(
+        spread < 1e-7,
+        "m1 still moves: {spread} m in the last 0.1 s"
+    );
     let t1 = last(&col(&c, "rope_seg1_force (N)"));
     let t2 = last(&col(&c, "rope_seg2_force (N)"));
-    assert!((t1 / (1.5 * G) - 1.0).abs() < 1e-4 && (t2 / G - 1.0).abs() < 1e-4, "{t1} {t2}");
+    assert!(
+        (t1 / (1.5 * G) - 1.0).abs() < 1e-4 && (t2 / G - 1.0).abs() < 1e-4,
+        "{t1} {t2}"
+    );
     let free = run(&atwood(1.5, 1.0, 0.0, 0.4));
-    assert!(last(&col(&free, "m1_z (m)")) < -0.6, "frictionless: runs away");
+    assert!(
+        last(&col(&free, "m1_z (m)")) < -0.6,
+        "frictionless: runs away"
+    );
 }
 
 /// A retractor belt from a world anchor to a mass on a free body, along x.
@@ -232,7 +265,10 @@ fn unlocked_retractor_pays_out_at_the_spring_force() {
     let fall = z[0] - last(&z);
     let expected = 0.5 * (G - spring / m) * t * t;
     // Semi-implicit Euler: the fall is n(n+1)/2 · a·dt², a relative dt/t more.
-    assert!((fall / expected - 1.0).abs() < 1e-4, "fell {fall} vs {expected}");
+    assert!(
+        (fall / expected - 1.0).abs() < 1e-4,
+        "fell {fall} vs {expected}"
+    );
     let p = col(&c, "strap_payout (m)");
     let strain = spring / 1.0e5;
     assert!(((last(&p) - p[0]) - fall / (1.0 + strain)).abs() < 1e-9);
@@ -242,7 +278,11 @@ fn unlocked_retractor_pays_out_at_the_spring_force() {
     let e = col(&c, "energy_balance_error (J)");
     let a = G - spring / m;
     let euler = 0.5 * m * a * a * 1e-5 * t;
-    assert!(e.iter().all(|x| x.abs() < 2.0 * euler), "balance {:e} J vs {euler:e} J", last(&e));
+    assert!(
+        e.iter().all(|x| x.abs() < 2.0 * euler),
+        "balance {:e} J vs {euler:e} J",
+        last(&e)
+    );
 }
 
 /// In a frontal pulse ramping at 2000 m/s³ the vehicle-sensitive lock fires
@@ -268,16 +308,34 @@ fn retractor_locks_on_the_pulse_and_limits_the_load() {
     // The lock fires at the first step at or after t_lock: the payout then
     // differs from the interpolated one by at most one step's motion
     // (≈ 0.02 m/s × 1e-5 s).
-    assert!((p_max - (p_lock + film)).abs() < 1e-6, "{p_max} vs {}", p_lock + film);
+    assert!(
+        (p_max - (p_lock + film)).abs() < 1e-6,
+        "{p_max} vs {}",
+        p_lock + film
+    );
     let force = col(&c, "strap_seg1_force (N)");
     let f_locked = force.iter().fold(0.0f64, |a, &b| a.max(b));
-    assert!(f_locked > 2.0 * limit, "the locked belt takes the load: {f_locked} N");
+    assert!(
+        f_locked > 2.0 * limit,
+        "the locked belt takes the load: {f_locked} N"
+    );
 
-    let c = run(&reel_case(&body, &reel(&format!(", load_limit = {limit}")), &sim, ""));
+    let c = run(&reel_case(
+        &body,
+        &reel(&format!(", load_limit = {limit}")),
+        &sim,
+        "",
+    ));
     let force = col(&c, "strap_seg1_force (N)");
     let f_max = force.iter().fold(0.0f64, |a, &b| a.max(b));
-    assert!((f_max / limit - 1.0).abs() < 1e-7, "plateau {f_max} vs {limit}");
-    assert!(last(&col(&c, "strap_payout (m)")) > p_max + 0.01, "the limiter paid out");
+    assert!(
+        (f_max / limit - 1.0).abs() < 1e-7,
+        "plateau {f_max} vs {limit}"
+    );
+    assert!(
+        last(&col(&c, "strap_payout (m)")) > p_max + 0.01,
+        "the limiter paid out"
+    );
 }
 
 /// A pretensioner on a world-only belt (1 m between two vehicle points,
@@ -306,17 +364,33 @@ fn pretensioner_pulls_in_webbing() {
     let p = col(&c, "strap_payout (m)");
     let t = col(&c, "time (s)");
     let wound = 1.0 / (1.0 + spring / ea) - (1.0 + slack);
-    assert!((p[0] - wound).abs() < 1e-12, "spring winds in the slack: {} vs {wound}", p[0]);
-    assert!(p.iter().zip(&t).all(|(x, t)| *t >= 0.01 || (x - p[0]).abs() < 1e-10), "nothing before firing");
+    assert!(
+        (p[0] - wound).abs() < 1e-12,
+        "spring winds in the slack: {} vs {wound}",
+        p[0]
+    );
+    assert!(
+        p.iter()
+            .zip(&t)
+            .all(|(x, t)| *t >= 0.01 || (x - p[0]).abs() < 1e-10),
+        "nothing before firing"
+    );
     let expected = 1.0 / (1.0 + force / ea) - (1.0 + slack);
-    assert!((last(&p) - expected).abs() < 1e-12, "{} vs {expected}", last(&p));
+    assert!(
+        (last(&p) - expected).abs() < 1e-12,
+        "{} vs {expected}",
+        last(&p)
+    );
     assert!((last(&col(&c, "strap_seg1_force (N)")) / force - 1.0).abs() < 1e-7);
     // Its work: the strain energy ½·EA·ε²·L0 it adds to the webbing, less
     // what the rewind spring gave while the reel turned in (spring × pull-in).
     let work = last(&col(&c, "energy_external_work (J)"));
     let stored = |f: f64| 0.5 * f * f / ea / (1.0 + f / ea);
     let expected_work = stored(force) - stored(spring) - spring * (p[0] - expected);
-    assert!((work / expected_work - 1.0).abs() < 1e-6, "work {work} J vs {expected_work} J");
+    assert!(
+        (work / expected_work - 1.0).abs() < 1e-6,
+        "work {work} J vs {expected_work} J"
+    );
     let e = last(&col(&c, "energy_balance_error (J)"));
     assert!(e.abs() < 1e-9 * work, "balance {e:e} J of {work} J");
 
@@ -328,7 +402,7 @@ fn pretensioner_pulls_in_webbing() {
     assert!((f / (ea * (1.0 / rest - 1.0)) - 1.0).abs() < 1e-9, "{f} N");
 }
 
-/// A 10 kg mass dropped at 2 m/s into an asymmetric belt loop over a slip
+/// A 10 kg mass thrown at 2.5 m/s into an asymmetric belt loop over a slip
 /// point with μ = 0.2, hysteretic webbing (unloading at 0.34 of loading,
 /// §5.2) and damping: webbing slides, loads and unloads. The balance error
 /// stays below 1 % of the energy the belt dissipates.
@@ -341,7 +415,7 @@ fn energy_balance_closes_with_slip_and_hysteresis() {
          {{ on = \"world\", point = [-0.4, 0.0, 0.1] }}, {{ on = \"mass\", point = [0.0, 0.0, 0.0] }}, \
          {{ on = \"world\", point = [0.3, 0.0, 0.0] }}]\n{}{}",
         simulation(0.4, 1e-5, 10_000.0, [0.0, 0.0, -G]),
-        free_body("mass", 10.0, [0.0, 0.0, -0.4], [0.0, 0.0, -2.0], 0.05, None),
+        free_body("mass", 10.0, [0.0, 0.0, -0.4], [1.5, 0.0, -2.0], 0.05, None),
         belt_sensor("loop"),
     );
     let c = run(&case);
@@ -349,7 +423,10 @@ fn energy_balance_closes_with_slip_and_hysteresis() {
     let e = col(&c, "energy_balance_error (J)");
     let worst = e.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
     assert!(lost > 5.0, "the belt dissipated {lost} J");
-    assert!(worst < 1e-2 * lost, "balance error {worst} J of {lost} J dissipated");
+    assert!(
+        worst < 1e-2 * lost,
+        "balance error {worst} J of {lost} J dissipated"
+    );
 }
 
 /// Loads and assembles `toml`; returns the error message.
@@ -401,4 +478,58 @@ fn bad_belt_input_gives_one_line_errors() {
             assert!(err.contains(n), "{err:?} should mention {n:?}");
         }
     }
+}
+
+/// A lap-shoulder (3-point) belt on a rigid 75 kg block in a 50 km/h
+/// half-sine pulse (Δv = 13.9 m/s over 100 ms, peak 22 g): one webbing from
+/// the outboard lap anchor across the pelvis, through the buckle tongue,
+/// across the chest and shoulder, through the D-ring into a retractor that
+/// locks at 0.45 g, pays out 20 mm of film spool, pretensions 60 mm at
+/// 10 ms and limits the load at 4 kN (§5.2 levels). The block is held (its
+/// forward excursion stays below the 0.5 m of free space), the reel never
+/// passes more than the limiter force, and the energy account, with the
+/// pulse's work in, slip, pretensioner and load limiter, closes to 1 % of
+/// the energy the belt took.
+#[test]
+fn lap_shoulder_belt_holds_a_block_in_a_pulse() {
+    let limit = 4000.0;
+    let case = format!(
+        "{}[pulse]\nshape = \"half_sine\"\ndelta_v = [-13.9, 0.0, 0.0]\nduration = 0.1\n\
+         [[characteristic]]\nname = \"webbing\"\nloading = {:?}\nunloading_factor = 0.34\n\
+         [[body]]\nname = \"torso\"\nmass = 75.0\nposition = [0.0, 0.0, 0.5]\ncg = [0.0, 0.0, 0.25]\n\
+         inertia = [4.0, 4.0, 1.5]\n\
+         [[joint]]\nname = \"free\"\nkind = \"free\"\nparent = \"world\"\nchild = \"torso\"\n\
+         [[sensor]]\nname = \"torso\"\nkind = \"position\"\nbody = \"torso\"\npoint = [0.0, 0.0, 0.25]\n\
+         [[belt]]\nname = \"belt\"\ncharacteristic = \"webbing\"\nfriction = 0.2\npoints = [\
+         {{ on = \"world\", point = [-0.1, -0.3, 0.35] }}, \
+         {{ on = \"torso\", point = [0.1, -0.17, 0.0] }}, {{ on = \"torso\", point = [0.1, 0.17, 0.0] }}, \
+         {{ on = \"world\", point = [-0.05, 0.25, 0.4] }}, \
+         {{ on = \"torso\", point = [0.15, 0.0, 0.3] }}, {{ on = \"torso\", point = [0.05, -0.15, 0.55] }}, \
+         {{ on = \"world\", point = [-0.15, -0.25, 1.15] }}, {{ on = \"world\", point = [-0.15, -0.3, 0.5] }}]\n\
+         retractor = {{ end = \"last\", spring = 5.0, lock_acceleration = 4.41, film_spool = 0.02, \
+         load_limit = {limit}, pretension = {{ time = 0.01, pull_in = 0.06, force = 2500.0 }} }}\n{}",
+        simulation(0.12, 1e-5, 10_000.0, [0.0; 3]),
+        SLED_SHAPE.iter().map(|r| [r[0], r[1] * 10_000.0]).collect::<Vec<_>>(),
+        belt_sensor("belt"),
+    );
+    let c = run(&case);
+    let x = col(&c, "torso_x (m)");
+    let excursion = x.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b)) - x[0];
+    assert!(
+        excursion > 0.05 && excursion < 0.5,
+        "forward excursion {excursion} m"
+    );
+    let reel = col(&c, "belt_seg7_force (N)");
+    let peak = reel.iter().fold(0.0f64, |a, &b| a.max(b));
+    assert!(
+        peak <= limit * (1.0 + 1e-7) && peak > 0.9 * limit,
+        "reel force {peak} N"
+    );
+    let lost = last(&col(&c, "energy_dissipated (J)"));
+    let e = col(&c, "energy_balance_error (J)");
+    let worst = e.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
+    assert!(
+        lost > 100.0 && worst < 1e-2 * lost,
+        "balance error {worst} J of {lost} J"
+    );
 }

@@ -21,9 +21,19 @@ pub fn build(
     for b in &case.belts {
         let field = |n: &str| format!("belt '{}' {n}", b.name);
         if out.iter().any(|o| o.name == b.name) {
-            return Err(ModelError::invalid(&b.file, "belt.name", &b.name, "two belts have this name"));
+            return Err(ModelError::invalid(
+                &b.file,
+                "belt.name",
+                &b.name,
+                "two belts have this name",
+            ));
         }
-        let law = ContactLaw::from_side(&lookup(&chars, &b.characteristic, &b.file, &field("characteristic"))?);
+        let law = ContactLaw::from_side(&lookup(
+            &chars,
+            &b.characteristic,
+            &b.file,
+            &field("characteristic"),
+        )?);
         let last = b.points.len() - 1;
         let points = b
             .points
@@ -69,7 +79,10 @@ pub fn build(
         }
         let share = 1.0 + b.slack / path;
         // A zero-length segment gets a sliver of webbing, so every strain is defined.
-        let initial_rest = initial_length.iter().map(|l| (l * share).max(1e-9)).collect();
+        let initial_rest = initial_length
+            .iter()
+            .map(|l| (l * share).max(1e-9))
+            .collect();
         out.push(BeltModel {
             name: b.name.clone(),
             law,

@@ -279,7 +279,12 @@ fn recall(previous: &[Remembered], c: &ContactPoint) -> History {
 
 /// Adds force `f` acting at world point `p` to the body of `frame` (the world and
 /// kinematic bodies take no force).
-pub(crate) fn add_force(f_ext: &mut [Vector6<f64>], frame: Frame, p: &Vector3<f64>, f: &Vector3<f64>) {
+pub(crate) fn add_force(
+    f_ext: &mut [Vector6<f64>],
+    frame: Frame,
+    p: &Vector3<f64>,
+    f: &Vector3<f64>,
+) {
     if let Frame::Body(b) = frame {
         f_ext[b] += force_at(p, f);
     }

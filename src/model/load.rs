@@ -131,14 +131,12 @@ fn apply_overrides(
                     }
                     done
                 }
-                _ => {
-                    return Err(ModelError::invalid(
-                        path,
-                        "override",
-                        kind,
-                        "unknown kind (characteristic, body, joint, kinematic, surface, sensor, belt)",
-                    ))
-                }
+                _ => return Err(ModelError::invalid(
+                    path,
+                    "override",
+                    kind,
+                    "unknown kind (characteristic, body, joint, kinematic, surface, sensor, belt)",
+                )),
             }?;
             if !done {
                 return Err(ModelError::invalid(

@@ -526,4 +526,12 @@ macro_rules! element {
         }
     )*};
 }
-element!(Characteristic, Body, Joint, KinematicBody, Surface, Sensor, Belt);
+element!(
+    Characteristic,
+    Body,
+    Joint,
+    KinematicBody,
+    Surface,
+    Sensor,
+    Belt
+);

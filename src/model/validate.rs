@@ -72,7 +72,12 @@ fn belt(b: &Belt) -> Result<(), ModelError> {
     }
     non_negative(&b.file, &f("friction"), b.friction)?;
     if !b.slack.is_finite() {
-        return Err(ModelError::invalid(&b.file, f("slack"), b.slack, "must be finite"));
+        return Err(ModelError::invalid(
+            &b.file,
+            f("slack"),
+            b.slack,
+            "must be finite",
+        ));
     }
     for (i, p) in b.points.iter().enumerate() {
         finite3(&b.file, &f(&format!("points[{i}].point")), &p.point)?;
@@ -82,7 +87,11 @@ fn belt(b: &Belt) -> Result<(), ModelError> {
     }
     let Some(r) = &b.retractor else { return Ok(()) };
     positive(&b.file, &f("retractor.spring"), r.spring)?;
-    non_negative(&b.file, &f("retractor.lock_acceleration"), r.lock_acceleration)?;
+    non_negative(
+        &b.file,
+        &f("retractor.lock_acceleration"),
+        r.lock_acceleration,
+    )?;
     non_negative(&b.file, &f("retractor.film_spool"), r.film_spool)?;
     let above_spring = |field: &str, x: f64| {
         if x.is_finite() && x > r.spring {
@@ -92,7 +101,10 @@ fn belt(b: &Belt) -> Result<(), ModelError> {
                 &b.file,
                 f(field),
                 x,
-                format!("must be finite and above the retractor spring force ({} N)", r.spring),
+                format!(
+                    "must be finite and above the retractor spring force ({} N)",
+                    r.spring
+                ),
             ))
         }
     };

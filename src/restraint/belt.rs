@@ -13,6 +13,12 @@ use nalgebra::{Point3, Vector3, Vector6};
 /// Largest share of a segment's webbing one update may move out of it
 /// (keeps every segment's webbing positive).
 const MAX_TRANSFER: f64 = 0.999;
+/// A sweep that moves less webbing than this at every point ends the
+/// quasi-static solve, m (≈ 0.2 N on a 0.5 m segment of 1e5 N per unit
+/// strain; the rest is solved in the next step).
+const SWEEP_TOLERANCE: f64 = 1e-6;
+/// Sweeps per step at most (a sliding 3-point belt needs about four).
+const MAX_SWEEPS: usize = 50;
 
 /// A point of the webbing path.
 #[derive(Debug, Clone, PartialEq)]
@@ -112,7 +118,11 @@ impl BeltState {
         for (k, s) in self.segments.iter_mut().enumerate() {
             let d = self.world[k + 1] - self.world[k];
             s.length = d.norm();
-            s.dir = if s.length > 0.0 { d / s.length } else { Vector3::zeros() };
+            s.dir = if s.length > 0.0 {
+                d / s.length
+            } else {
+                Vector3::zeros()
+            };
             let before = s.energy;
             s.set_rest(law, s.rest);
             s.stretched_by = s.force - s.history.force;
@@ -125,17 +135,7 @@ impl BeltState {
         if let Some(r) = &model.retractor {
             self.retractor.trigger(r, t, pulse);
         }
-        let n = model.points.len();
-        let reel_at = model.retractor.as_ref().map(|r| if r.at_first { 0 } else { n - 1 });
-        for j in (0..n).chain((0..n).rev()) {
-            if let (Some(r), true) = (&model.retractor, reel_at == Some(j)) {
-                let (lost, input) = self.reel(law, r);
-                e.dissipated += lost;
-                e.external += input;
-            } else if let Some(mu) = model.points[j].slip {
-                e.dissipated += self.slip(law, j, mu);
-            }
-        }
+        self.move_webbing(model, &mut e);
         for s in self.segments.iter_mut() {
             let rate = (s.strain - s.history.deflection) / dt;
             s.tension = if s.strain > 0.0 {
@@ -165,15 +165,58 @@ impl BeltState {
         e
     }
 
+    /// Moves webbing until every slip point satisfies the capstan law and
+    /// the retractor its force law: symmetric Gauss–Seidel sweeps over the
+    /// points, each an exact scalar solve, from the retractor end to the
+    /// other and back (so the retractor is solved last), repeated until a
+    /// sweep moves less than [`SWEEP_TOLERANCE`].
+    fn move_webbing(&mut self, model: &BeltModel, e: &mut BeltTotals) {
+        let law = &model.law;
+        let n = model.points.len();
+        let reel_first = model.retractor.as_ref().is_some_and(|r| r.at_first);
+        let reel_at = model
+            .retractor
+            .as_ref()
+            .map(|_| if reel_first { 0 } else { n - 1 });
+        for _ in 0..MAX_SWEEPS {
+            let mut largest = 0.0f64;
+            for i in 0..2 * n {
+                let out = (i < n) == reel_first;
+                let j = if out { i % n } else { n - 1 - i % n };
+                let moved = match (&model.retractor, model.points[j].slip) {
+                    (Some(r), _) if reel_at == Some(j) => {
+                        let (moved, lost, input) = self.reel(law, r);
+                        e.dissipated += lost;
+                        e.external += input;
+                        moved
+                    }
+                    (_, Some(mu)) => {
+                        let (moved, work) = self.slip(law, j, mu);
+                        e.dissipated += work;
+                        moved
+                    }
+                    _ => 0.0,
+                };
+                largest = largest.max(moved.abs());
+            }
+            if largest <= SWEEP_TOLERANCE {
+                break;
+            }
+        }
+    }
+
     /// Slides webbing through point `j` (between segments j−1 and j) until
     /// the tension ratio is at most e^(μθ), θ the turning angle of the path
     /// there (capstan law; a point sticks below that ratio). Returns the
-    /// friction work, J: the energy the move released at fixed geometry,
-    /// less the share that the step's point motion put in at the previous
-    /// step's webbing (see [`explicit_overshoot`]).
-    fn slip(&mut self, law: &ContactLaw, j: usize, mu: f64) -> f64 {
+    /// webbing moved (m) and the friction work (J): the energy the move
+    /// released at fixed geometry, less the share that the step's point
+    /// motion put in at the previous step's webbing (see [`explicit_overshoot`]).
+    fn slip(&mut self, law: &ContactLaw, j: usize, mu: f64) -> (f64, f64) {
         let (a, b) = (j - 1, j);
-        let cos = self.segments[a].dir.dot(&self.segments[b].dir).clamp(-1.0, 1.0);
+        let cos = self.segments[a]
+            .dir
+            .dot(&self.segments[b].dir)
+            .clamp(-1.0, 1.0);
         let ratio = (mu * cos.acos()).exp();
         let (ta, tb) = (self.segments[a].force, self.segments[b].force);
         // Webbing flows from the slack side (`from`) to the taut side (`to`).
@@ -182,7 +225,7 @@ impl BeltState {
         } else if ta > ratio * tb {
             (b, a)
         } else {
-            return 0.0;
+            return (0.0, 0.0);
         };
         let (sf, st) = (self.segments[from], self.segments[to]);
         let moved = decreasing_root(
@@ -194,17 +237,22 @@ impl BeltState {
         self.segments[from].set_rest(law, sf.rest - moved);
         self.segments[to].set_rest(law, st.rest + moved);
         let released = before - self.segments[from].energy - self.segments[to].energy;
-        released - explicit_overshoot(moved, st.stretched_by - sf.stretched_by)
+        let work = released - explicit_overshoot(moved, st.stretched_by - sf.stretched_by);
+        (moved, work)
     }
 
     /// Pays webbing out of (or winds it into) the retractor until the end
     /// segment's tension meets the retractor's force law. Of the energy the
     /// webbing gave the reel at fixed geometry (less the explicit overshoot,
     /// see [`explicit_overshoot`]), the spring stores spring ×
-    /// payout; returns the rest as (lost: load limiter, spring winding slack
-    /// in; put in: pretensioner), J.
-    fn reel(&mut self, law: &ContactLaw, r: &RetractorModel) -> (f64, f64) {
-        let k = if r.at_first { 0 } else { self.segments.len() - 1 };
+    /// payout; returns the payout change (m) and the rest as (lost: load
+    /// limiter, spring winding slack in; put in: pretensioner), J.
+    fn reel(&mut self, law: &ContactLaw, r: &RetractorModel) -> (f64, f64, f64) {
+        let k = if r.at_first {
+            0
+        } else {
+            self.segments.len() - 1
+        };
         let s = self.segments[k];
         let p0 = self.retractor.payout;
         let at = |p: f64| s.tension_at(law, s.rest + p - p0);
@@ -224,16 +272,21 @@ impl BeltState {
                 lo = until;
                 continue;
             }
-            let hi = if until.is_finite() { until } else { p_slack.max(lo) };
+            let hi = if until.is_finite() {
+                until
+            } else {
+                p_slack.max(lo)
+            };
             payout = decreasing_root(|p| at(p) - force, lo, hi);
             break;
         }
         let before = s.energy;
         self.segments[k].set_rest(law, s.rest + payout - p0);
         self.retractor.settle(payout);
-        let taken = before - self.segments[k].energy - explicit_overshoot(payout - p0, s.stretched_by);
+        let taken =
+            before - self.segments[k].energy - explicit_overshoot(payout - p0, s.stretched_by);
         let rest = taken - r.spring * (payout - p0);
-        (rest.max(0.0), (-rest).max(0.0))
+        (payout - p0, rest.max(0.0), (-rest).max(0.0))
     }
 }
 

@@ -67,7 +67,11 @@ impl RetractorState {
             if self.floor.is_none() && t >= p.time - TIME_EPS {
                 self.floor = Some(self.payout - p.pull_in);
                 // Firing locks the reel where it is.
-                self.wall = if self.locked { self.wall.min(self.payout) } else { self.payout };
+                self.wall = if self.locked {
+                    self.wall.min(self.payout)
+                } else {
+                    self.payout
+                };
                 self.locked = true;
             }
         }

@@ -52,7 +52,13 @@ mod tests {
     #[test]
     fn finds_kinked_and_flat_roots() {
         // A kink: slope 10 then 1; root at 1.5 + 0.5 = 2.0.
-        let f = |x: f64| if x < 1.5 { 15.0 - 10.0 * x } else { 0.5 - (x - 1.5) };
+        let f = |x: f64| {
+            if x < 1.5 {
+                15.0 - 10.0 * x
+            } else {
+                0.5 - (x - 1.5)
+            }
+        };
         assert!((decreasing_root(f, 0.0, 10.0) - 2.0).abs() < 1e-12);
         // Zero over [3, ∞): the left end of the zero set.
         let g = |x: f64| (3.0 - x).max(0.0);

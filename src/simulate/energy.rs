@@ -7,10 +7,19 @@
 
 use crate::assemble::System;
 use crate::contact::set::ContactTotals;
-use crate::restraint::BeltTotals;
 use crate::dynamics::spatial::point_velocity;
 use crate::dynamics::{resistance, Data, State};
+use crate::restraint::BeltTotals;
 use nalgebra::{Point3, Vector3};
+
+/// What the force stages of one step report to the energy account.
+#[derive(Debug, Clone, Copy)]
+pub struct StepForces<'a> {
+    pub contact: &'a ContactTotals,
+    pub belts: &'a BeltTotals,
+    /// Power of joint damping and friction (≤ 0), W.
+    pub joint_power: f64,
+}
 
 /// Energies at the latest step and work accumulated up to it, J.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -52,11 +61,14 @@ impl Energy {
         system: &System,
         state: &State,
         data: &Data,
-        contact: &ContactTotals,
-        belts: &BeltTotals,
-        joint_power: f64,
+        forces: &StepForces,
         field: &Vector3<f64>,
     ) {
+        let StepForces {
+            contact,
+            belts,
+            joint_power,
+        } = *forces;
         let model = &system.model;
         let g = &system.run.gravity;
         let dt = system.run.time_step;

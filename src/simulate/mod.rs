@@ -6,7 +6,7 @@ mod energy;
 mod frames;
 mod observer;
 
-pub use energy::Energy;
+pub use energy::{Energy, StepForces};
 pub use observer::Observer;
 
 use crate::assemble::System;
@@ -92,7 +92,17 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
         let joint_power = resistance::apply(model, &state, &mut data.tau);
         let field = settings.gravity - pulse;
         aba::accelerations(model, &mut data, &field);
-        energy.account(system, &state, &data, &contact, &belts, joint_power, &field);
+        energy.account(
+            system,
+            &state,
+            &data,
+            &StepForces {
+                contact: &contact,
+                belts: &belts,
+                joint_power,
+            },
+            &field,
+        );
         if step % settings.output_every == 0 {
             let mut row = vec![t];
             let readout = Readout {
