@@ -72,8 +72,8 @@ fn last(v: &[f64]) -> f64 {
 /// bisection). Both sides are equal, so the result does not depend on slip.
 /// The model interpolates the same table linearly, so the only error is the
 /// residue of the damped oscillation: ζ ≈ 0.7 at ω ≈ 25 rad/s decays the
-/// initial 2 cm offset by e^(−ζωt) ≈ 1e-11 in 1.5 s; 1 µm allows for
-/// the hysteresis-free creep of nothing else.
+/// initial 2 cm offset by e^(−ζωt) ≈ 1e-11 in 1.5 s, far inside the 1 µm
+/// allowed (the elastic webbing has a unique equilibrium).
 #[test]
 fn hanging_mass_settles_at_the_characteristic_elongation() {
     let (m, a, h0) = (30.0, 0.3, 0.4);
@@ -531,5 +531,27 @@ fn lap_shoulder_belt_holds_a_block_in_a_pulse() {
     assert!(
         lost > 100.0 && worst < 1e-2 * lost,
         "balance error {worst} J of {lost} J"
+    );
+}
+
+/// A tied point passes no webbing: with μ = 0 but the pin tied, each mass
+/// hangs on its own segment (T1 = m1·g, T2 = m2·g once the damped bounce has
+/// died out), where a sliding pin would let the heavy one run away.
+#[test]
+fn tied_points_pass_no_webbing() {
+    let case = atwood(3.0, 1.0, 0.0, 0.4).replace(
+        "{ on = \"world\", point = [0.0, 0.0, 0.0] }",
+        "{ on = \"world\", point = [0.0, 0.0, 0.0], tied = true }",
+    );
+    let c = run(&case);
+    let t1 = last(&col(&c, "rope_seg1_force (N)"));
+    let t2 = last(&col(&c, "rope_seg2_force (N)"));
+    assert!(
+        (t1 / (3.0 * G) - 1.0).abs() < 1e-4 && (t2 / G - 1.0).abs() < 1e-4,
+        "{t1} {t2}"
+    );
+    assert!(
+        last(&col(&c, "m1_z (m)")) > -0.51,
+        "the heavy mass stays up"
     );
 }
