@@ -1,9 +1,16 @@
 //! The occupant command: its inputs (seat, belt, pulse file) and, with the
 //! interior and belts, the sled checks of a 30 km/h rigid-wall impact.
 
+mod common;
+use common::*;
+
 use injury_sim::cases::occupant::{Belt, CrashPulse, OccupantCase, Seat};
+use injury_sim::cases::occupant_report::run_and_report;
+use injury_sim::cases::padding::Padding;
 use std::path::Path;
 use std::process::Command;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// A 30 km/h half-sine of 0.1 s written as a measured pulse in g, sampled at
 /// 10 kHz (the rate of the NCAP channels), with a header unit.
@@ -118,4 +125,96 @@ fn template_is_the_case_files() {
             assert_eq!(case.to_toml("../.."), file, "{path}");
         }
     }
+}
+
+/// Sled check (the driver's seat alone, no cab, 30 km/h half-sine of 0.1 s):
+/// unbelted, the dummy slides off the seat and keeps going; a lap belt holds
+/// the pelvis and the torso jack-knifes over it; the shoulder belt holds the
+/// torso too. Head excursion: lap + shoulder < lap < none.
+#[test]
+fn sled_head_excursion_lap_shoulder_below_lap_below_unbelted() {
+    let excursion = |belt: &str| {
+        let belt_file = match belt {
+            "" => String::new(),
+            b => format!(", \"{ROOT}/vehicle_geometry/three_wheeler/belts/driver_{b}.toml\""),
+        };
+        let c = run(&format!(
+            "include = [\"{ROOT}/cases/common/driver_seated.toml\"{belt_file}]\n\
+             [simulation]\nend_time = 0.2\ntime_step = 2e-5\n\
+             [pulse]\nshape = \"half_sine\"\ndelta_v = [-8.333333333333334, 0.0, 0.0]\nduration = 0.1\n"
+        ));
+        let x = col(&c, "head_cg_x (m)");
+        x.iter().fold(0.0_f64, |m, v| m.max(v - x[0]))
+    };
+    let (none, lap, lap_shoulder) = (excursion(""), excursion("lap"), excursion("lap_shoulder"));
+    // Unbelted, the head moves with the sliding body: at least the vehicle's
+    // crush v·T/2 = 0.42 m relative to it less what seat friction takes back.
+    assert!(none > 0.6, "unbelted {none} m");
+    assert!(lap < 0.8 * none, "lap {lap} m vs unbelted {none} m");
+    assert!(
+        lap_shoulder < 0.6 * lap,
+        "lap + shoulder {lap_shoulder} m vs lap {lap} m"
+    );
+    // The torso pivots about the lap belt: the head CG travels at most the
+    // H-point-to-head-CG distance (0.70 m, a full 90° lean) plus the pelvis's
+    // travel in the stretched belt (7 % strain of ≈ 1.2 m of webbing ≈ 0.09 m,
+    // belts/webbing.toml), 0.8 m with a margin.
+    assert!(lap < 0.85, "lap {lap} m");
+}
+
+/// Every 30 km/h driver case closes its energy account within 1 % of the
+/// work the crash pulse put in, and writes its whole report.
+#[test]
+fn driver_cases_close_the_energy_balance_and_write_the_report() {
+    let dir = tempfile::tempdir().unwrap();
+    for belt in Belt::ALL {
+        let case = OccupantCase::new(30.0, Seat::Driver, belt);
+        let out = dir.path().join(case.name());
+        let report = run_and_report(&case, Path::new(ROOT), &out).expect("runs");
+        for f in [
+            "case.toml",
+            "channels.csv",
+            "summary.csv",
+            "head_acceleration.png",
+            "chest_neck.png",
+            "femur.png",
+            "restraint.png",
+            "kinematics.png",
+        ] {
+            assert!(out.join(f).is_file(), "{belt:?}: {f}");
+        }
+        let t = injury_sim::signal::ChannelTable::read(&out.join("channels.csv"), None).unwrap();
+        let balance = t.values("energy_balance_error").unwrap();
+        let external = t.values("energy_external_work").unwrap();
+        let worst = balance.iter().fold(0.0_f64, |m, b| m.max(b.abs()));
+        let put_in = external.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+        assert!(
+            worst < 0.01 * put_in,
+            "{belt:?}: balance {worst} J of {put_in} J"
+        );
+        assert_eq!(report.results.belt_kn.is_empty(), belt == Belt::None);
+    }
+}
+
+/// The seed study's finding: padding the knee contact zone lowers the femur
+/// load (50 mm of the interior EPP padding: the foam's plateau, 4.4–5.0 kN,
+/// caps the knee force below the rigid zone's peak).
+#[test]
+fn knee_padding_lowers_the_peak_femur_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let femur = |padding: Vec<Padding>| {
+        let case = OccupantCase {
+            padding,
+            ..OccupantCase::new(30.0, Seat::Driver, Belt::None)
+        };
+        let r = run_and_report(&case, Path::new(ROOT), &dir.path().join(case.name())).unwrap();
+        r.results
+            .femur_kn
+            .iter()
+            .map(|s| s.values.iter().fold(0.0_f64, |m, v| m.max(*v)))
+            .fold(0.0, f64::max)
+    };
+    let bare = femur(Vec::new());
+    let padded = femur(vec![Padding::parse("driver_knee_zone=1", 0.05).unwrap()]);
+    assert!(padded < 0.9 * bare, "padded {padded} kN vs bare {bare} kN");
 }
