@@ -294,3 +294,38 @@ fn soft_plane_contact_holds_deeper_than_the_half_extent() {
         "depth {deepest} vs {depth}"
     );
 }
+
+/// A finite plane (a partition 1 m high) is entered through its face only:
+/// a ball that is beside the rectangle's lower edge, already past the plane
+/// by 0.07 m, and then rises level with it meets no face (it came round the
+/// edge) and keeps its speed; the same ball striking the face head-on at
+/// 10 m/s bounces with the spring–mass peak force v·√(k·m).
+#[test]
+fn finite_plane_is_entered_through_its_face_not_round_its_edge() {
+    let wall = "[[surface]]\nname = \"wall\"\nshape = \"plane\"\npoint = [0.0, 0.0, 0.5]\nnormal = [-1.0, 0.0, 0.0]\nu = [0.0, 1.0, 0.0]\nhalf_size = [1.0, 0.5]\ncharacteristic = \"skin\"\n";
+    let case = |position: [f64; 3], velocity: [f64; 3]| {
+        format!(
+            "[simulation]\nend_time = 0.2\ntime_step = 1e-5\noutput_rate = 100000\ngravity = [0.0, 0.0, 0.0]\n{LINEAR}{wall}{}\n\
+             [[contact]]\nname = \"wall\"\na = [\"ball\"]\nb = [\"wall\"]\ncharacteristic = \"skin\"\n\
+             [[sensor]]\nname = \"wall\"\nkind = \"contact_force\"\ncontact = \"wall\"\n",
+            free_body("ball", M, position, velocity, 0.1, Some("skin"))
+        )
+    };
+    let round_edge = run(&case([-0.03, 0.0, -0.25], [0.0, 0.0, 2.0]));
+    let f = col(&round_edge, "wall_f (N)");
+    assert!(
+        f.iter().all(|&f| f == 0.0),
+        "force {}",
+        f.iter().fold(0.0_f64, |m, v| m.max(*v))
+    );
+    let z = col(&round_edge, "ball_z (m)");
+    assert!((z[z.len() - 1] - (-0.25 + 0.4)).abs() < 1e-9);
+    let head_on = run(&case([-0.1005, 0.0, 0.5], [10.0, 0.0, 0.0]));
+    let peak = col(&head_on, "wall_f (N)")
+        .iter()
+        .fold(0.0_f64, |m, v| m.max(*v));
+    assert!(
+        (peak / (10.0 * (K * M).sqrt()) - 1.0).abs() < 5e-3,
+        "peak {peak}"
+    );
+}

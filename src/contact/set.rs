@@ -76,6 +76,11 @@ type Remembered = (u64, Point3<f64>, Vector3<f64>, History);
 /// contact on a new surface feature, m (sliding moves it by v·dt ≈ 0.1 mm).
 const RECALL_DISTANCE: f64 = 0.01;
 
+/// Depth a new contact with a finite plane may start at beyond one step's
+/// approach, m. Deeper, the ellipsoid came round the rectangle's edge (a
+/// shin swinging up under a partition) rather than through its face.
+const ENTRY_MARGIN: f64 = 1e-3;
+
 /// Per-pair history of the previous step, keyed by surface feature.
 #[derive(Debug, Clone, Default)]
 pub struct ContactState {
@@ -160,6 +165,18 @@ impl ContactModel {
                     let world = p.transformed(&pose_b);
                     if state.history[k].is_empty() {
                         geometry::contact(&ea, Surface::Plane(&world), &mut found);
+                        if state.started && world.rectangle.is_some() {
+                            let (va, vb) = (
+                                motion.velocity(self.surfaces[pair.a].frame),
+                                motion.velocity(sb.frame),
+                            );
+                            found.retain(|c| {
+                                let p = c.point.coords;
+                                let closing = -(point_velocity(&va, &p) - point_velocity(&vb, &p))
+                                    .dot(&c.normal);
+                                c.depth <= 2.0 * closing.max(0.0) * self.time_step + ENTRY_MARGIN
+                            });
+                        }
                     } else {
                         found.extend(geometry::ellipsoid_plane_loaded(&ea, &world));
                     }

@@ -11,7 +11,9 @@
 //!   (`depth <= ` the ellipsoid's half-extent along the normal); deeper means
 //!   the ellipsoid has passed through, and the query reports nothing — except
 //!   for a plane contact already under load, which holds until the whole
-//!   ellipsoid has passed ([`ellipsoid_plane_loaded`]).
+//!   ellipsoid has passed ([`ellipsoid_plane_loaded`]). A new contact with a
+//!   finite plane must start at its face (the contact set drops one that
+//!   appears deeper than a step's approach: it came round the edge).
 
 mod ellipsoid;
 mod ellipsoid_pair;
