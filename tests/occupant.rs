@@ -218,3 +218,42 @@ fn knee_padding_lowers_the_peak_femur_force() {
     let padded = femur(vec![Padding::parse("driver_knee_zone=1", 0.05).unwrap()]);
     assert!(padded < 0.9 * bare, "padded {padded} kN vs bare {bare} kN");
 }
+
+/// `injury-sim occupant` gives, bit for bit, the channels of `injury-sim run`
+/// on the committed case file.
+#[test]
+fn command_equals_run_on_the_case_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("command"), dir.path().join("run"));
+    let ok = |args: &[&str], out: &Path| {
+        let s = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+            .args(args)
+            .arg("--out")
+            .arg(out)
+            .current_dir(ROOT)
+            .output()
+            .unwrap();
+        assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
+    };
+    ok(
+        &[
+            "occupant",
+            "--speed",
+            "30",
+            "--seat",
+            "passenger-left",
+            "--belt",
+            "lap-shoulder",
+        ],
+        &a,
+    );
+    ok(
+        &[
+            "run",
+            "cases/occupant/occupant_passenger_left_lap_shoulder_30.toml",
+        ],
+        &b,
+    );
+    let read = |d: &Path| std::fs::read(d.join("channels.csv")).unwrap();
+    assert!(read(&a) == read(&b), "channels differ");
+}
