@@ -71,16 +71,6 @@ fn pulse_file_with_time_going_back_is_rejected_with_its_line() {
     assert!(e.contains("no unit"), "{e}");
 }
 
-fn error_of(args: &[&str]) -> String {
-    let o = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
-        .arg("occupant")
-        .args(args)
-        .output()
-        .expect("runs");
-    assert!(!o.status.success(), "{args:?} should fail");
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 /// Bad arguments: one-line errors, non-zero exit, no run.
 #[test]
 fn bad_arguments() {
@@ -107,7 +97,7 @@ fn bad_arguments() {
         (with(&["--pulse", "/nonexistent/pulse.csv"]), "/nonexistent/pulse.csv"),
         (with(&["--padding", "bonnet=1"]), "unknown surface 'bonnet'"),
     ] {
-        let e = error_of(&args);
+        let e = error_of("occupant", &args);
         assert!(e.contains(says), "{args:?}: {e}");
         assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
     }

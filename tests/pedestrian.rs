@@ -2,6 +2,9 @@
 //! speed, event order, template = case files, argument errors.
 //! Study conditions: seed-paper-data.md §5 (10/20/30 km/h, central/offset, 0.2 g).
 
+mod common;
+use common::error_of;
+
 use injury_sim::cases::pedestrian::{PedestrianCase, G};
 use injury_sim::cases::pedestrian_results::{evaluate, Results};
 use injury_sim::simulate::Channels;
@@ -180,16 +183,6 @@ fn command_equals_run() {
     let _ = std::fs::remove_dir_all(&out);
 }
 
-fn error_of(args: &[&str]) -> String {
-    let o = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
-        .arg("pedestrian")
-        .args(args)
-        .output()
-        .expect("runs");
-    assert!(!o.status.success(), "{args:?} should fail");
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 /// Bad arguments: one-line errors, non-zero exit, no run.
 #[test]
 fn bad_arguments() {
@@ -205,7 +198,7 @@ fn bad_arguments() {
             "unknown surface 'bonnet'",
         ),
     ] {
-        let e = error_of(args);
+        let e = error_of("pedestrian", args);
         assert!(e.contains(says), "{args:?}: {e}");
         assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
     }

@@ -87,3 +87,14 @@ pub fn brute_force_hic(a: &injury_sim::signal::Signal, window: f64) -> (f64, f64
     }
     best
 }
+
+/// Runs `injury-sim COMMAND ARGS...`, which must fail, and returns its stderr.
+pub fn error_of(command: &str, args: &[&str]) -> String {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+        .arg(command)
+        .args(args)
+        .output()
+        .expect("runs");
+    assert!(!o.status.success(), "{command} {args:?} should fail");
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
