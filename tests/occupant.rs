@@ -5,7 +5,7 @@ mod common;
 use common::*;
 
 use injury_sim::cases::occupant::{Belt, CrashPulse, OccupantCase, Seat};
-use injury_sim::cases::occupant_report::run_and_report;
+use injury_sim::cases::occupant_report::{padding_effect, run_and_report};
 use injury_sim::cases::padding::Padding;
 use std::path::Path;
 use std::process::Command;
@@ -188,25 +188,31 @@ fn driver_cases_close_the_energy_balance_and_write_the_report() {
 
 /// The seed study's finding: padding the knee contact zone lowers the femur
 /// load (50 mm of the interior EPP padding: the foam's plateau, 4.4–5.0 kN,
-/// caps the knee force below the rigid zone's peak).
+/// caps the knee force below the rigid zone's peak), and the report says by
+/// how much against the same case unpadded.
 #[test]
 fn knee_padding_lowers_the_peak_femur_force() {
     let dir = tempfile::tempdir().unwrap();
-    let femur = |padding: Vec<Padding>| {
-        let case = OccupantCase {
-            padding,
-            ..OccupantCase::new(30.0, Seat::Driver, Belt::None)
-        };
-        let r = run_and_report(&case, Path::new(ROOT), &dir.path().join(case.name())).unwrap();
-        r.results
-            .femur_kn
-            .iter()
-            .map(|s| s.values.iter().fold(0.0_f64, |m, v| m.max(*v)))
-            .fold(0.0, f64::max)
+    let case = OccupantCase {
+        padding: vec![Padding::parse("driver_knee_zone=1", 0.05).unwrap()],
+        ..OccupantCase::new(30.0, Seat::Driver, Belt::None)
     };
-    let bare = femur(Vec::new());
-    let padded = femur(vec![Padding::parse("driver_knee_zone=1", 0.05).unwrap()]);
-    assert!(padded < 0.9 * bare, "padded {padded} kN vs bare {bare} kN");
+    let out = dir.path().join(case.name());
+    let padded = run_and_report(&case, Path::new(ROOT), &out).unwrap();
+    let effect = padding_effect(&case, &padded, Path::new(ROOT), &out).unwrap();
+    assert!(out.join("padding_effect.csv").is_file() && out.join("unpadded/summary.csv").is_file());
+    for side in ["left", "right"] {
+        let row = effect
+            .iter()
+            .find(|r| r.quantity == format!("femur force {side}"))
+            .expect("femur row");
+        let unpadded: f64 = row.note.split_whitespace().nth(1).unwrap().parse().unwrap();
+        assert!(
+            row.value < 0.9 * unpadded,
+            "{side}: padded {} kN vs unpadded {unpadded} kN",
+            row.value
+        );
+    }
 }
 
 /// `injury-sim occupant` gives, bit for bit, the channels of `injury-sim run`

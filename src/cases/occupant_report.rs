@@ -111,3 +111,36 @@ pub fn run_and_report(case: &OccupantCase, root: &Path, out: &Path) -> Result<Re
     write_plots(out, &case.name(), &results)?;
     Ok(Report { rows, results })
 }
+
+/// What the padding of `case` changes: runs the same case unpadded into
+/// `out/unpadded/` and writes `out/padding_effect.csv`, one row per
+/// criterion with the padded value and, in the note, the unpadded value and
+/// the change in per cent.
+pub fn padding_effect(
+    case: &OccupantCase,
+    padded: &Report,
+    root: &Path,
+    out: &Path,
+) -> Result<Vec<SummaryRow>, String> {
+    let bare = OccupantCase {
+        padding: Vec::new(),
+        ..case.clone()
+    };
+    let baseline = run_and_report(&bare, root, &out.join("unpadded"))?;
+    let rows: Vec<SummaryRow> = padded
+        .results
+        .rows
+        .iter()
+        .zip(&baseline.results.rows)
+        .filter(|(p, b)| p.criterion == b.criterion && b.value != 0.0)
+        .map(|(p, b)| {
+            let change = 100.0 * (p.value / b.value - 1.0);
+            SummaryRow::new(&p.criterion, p.value, p.unit).note(&format!(
+                "unpadded {:.4} {}, change {change:+.1} %",
+                b.value, b.unit
+            ))
+        })
+        .collect();
+    report::write_summary_csv(&out.join("padding_effect.csv"), &rows).map_err(|e| e.to_string())?;
+    Ok(rows)
+}
