@@ -85,7 +85,7 @@ impl Plane {
 /// only when the projection lies inside (edges included). `None` when
 /// separated, touching, or when the centre is behind the plane.
 pub fn ellipsoid_plane(e: &Ellipsoid, p: &Plane) -> Option<ContactPoint> {
-    plane_contact(e, p, 2.0)
+    plane_contact(e, p, 1.0)
 }
 
 /// [`ellipsoid_plane`] for a contact that already carries load: it holds
