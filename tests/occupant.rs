@@ -12,6 +12,39 @@ use std::process::Command;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
+/// A measured pulse that samples the built-in half-sine gives the same
+/// injury values: the table is linear between 0.1 ms samples, whose largest
+/// deviation from the sine, (π·0.1/100)²/8 ≈ 1.2e-6 of the peak, is far
+/// below the 0.5 % allowed.
+#[test]
+fn measured_half_sine_pulse_gives_the_built_in_results() {
+    let dir = tempfile::tempdir().unwrap();
+    let measured = OccupantCase {
+        pulse: CrashPulse::read_csv(&half_sine_csv(dir.path(), "g", 1.0 / 9.80665)).unwrap(),
+        ..OccupantCase::new(30.0, Seat::Driver, Belt::LapShoulder)
+    };
+    let built_in = OccupantCase::new(30.0, Seat::Driver, Belt::LapShoulder);
+    let rows = |c: &OccupantCase| {
+        run_and_report(c, Path::new(ROOT), &dir.path().join(c.name()))
+            .unwrap()
+            .results
+            .rows
+    };
+    for (a, b) in rows(&measured).iter().zip(&rows(&built_in)) {
+        if ["HIC15", "chest deflection", "head forward excursion"].contains(&a.criterion.as_str())
+            || a.criterion.starts_with("belt force")
+        {
+            assert!(
+                (a.value / b.value - 1.0).abs() < 5e-3,
+                "{}: {} vs {}",
+                a.criterion,
+                a.value,
+                b.value
+            );
+        }
+    }
+}
+
 /// A 30 km/h half-sine of 0.1 s written as a measured pulse in g, sampled at
 /// 10 kHz (the rate of the NCAP channels), with a header unit.
 fn half_sine_csv(dir: &Path, unit: &str, scale: f64) -> std::path::PathBuf {
@@ -152,13 +185,16 @@ fn sled_head_excursion_lap_shoulder_below_lap_below_unbelted() {
     assert!(lap < 0.85, "lap {lap} m");
 }
 
-/// Every 30 km/h driver case closes its energy account within 1 % of the
-/// work the crash pulse put in, and writes its whole report.
+/// Every 30 km/h seat × belt case runs to the end, closes its energy account
+/// within 1 % of the work the crash pulse put in, and writes its whole report.
 #[test]
-fn driver_cases_close_the_energy_balance_and_write_the_report() {
+fn every_case_closes_the_energy_balance_and_writes_the_report() {
     let dir = tempfile::tempdir().unwrap();
-    for belt in Belt::ALL {
-        let case = OccupantCase::new(30.0, Seat::Driver, belt);
+    for (seat, belt) in Seat::ALL
+        .into_iter()
+        .flat_map(|s| Belt::ALL.map(|b| (s, b)))
+    {
+        let case = OccupantCase::new(30.0, seat, belt);
         let out = dir.path().join(case.name());
         let report = run_and_report(&case, Path::new(ROOT), &out).expect("runs");
         for f in [
@@ -171,7 +207,7 @@ fn driver_cases_close_the_energy_balance_and_write_the_report() {
             "restraint.png",
             "kinematics.png",
         ] {
-            assert!(out.join(f).is_file(), "{belt:?}: {f}");
+            assert!(out.join(f).is_file(), "{seat:?} {belt:?}: {f}");
         }
         let t = injury_sim::signal::ChannelTable::read(&out.join("channels.csv"), None).unwrap();
         let balance = t.values("energy_balance_error").unwrap();
