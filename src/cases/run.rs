@@ -27,11 +27,7 @@ pub fn run_case(
     kinematics_title: Option<&str>,
 ) -> Result<Channels, String> {
     let case_path = out.join("case.toml");
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
-    report::write_atomically(&case_path, case_toml.as_bytes())
-        .map_err(|e| format!("{}: cannot write: {e}", case_path.display()))?;
-    let loaded = model::load_case(&case_path).map_err(|e| e.to_string())?;
-    let system = assemble::assemble(&loaded).map_err(|e| e.to_string())?;
+    let system = assemble_case(case_toml, out)?;
     let mut recorder = report::SnapshotRecorder::new(&system.contact, report::SNAPSHOT_INTERVAL);
     let channels_path = out.join("channels.csv");
     let write_channels = |c: &Channels| {
