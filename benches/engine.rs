@@ -13,6 +13,12 @@
 //! - `run/head_drop`: `cases/examples/head_drop.toml` end to end (load,
 //!   assemble, 0.3 s at 1e-5 s = 30,000 steps).
 //!
+//! - `belt_step/lap_shoulder_paying_out`, `belt_step/lap_shoulder_loaded`:
+//!   100 steps of a lap-shoulder (3-point) belt — 7 points, 5 of them slip
+//!   points, a locked retractor — on a block moving into it (forward,
+//!   sideways and turning), from a snapshot where the reel pays out its film
+//!   spool at the spring force and one where it holds and the webbing
+//!   carries kilonewtons; the webbing slides through the points in both.
 //! - `command/pedestrian_central_30_with_report`: the whole
 //!   `injury-sim pedestrian --speed 30 --offset 0` command, report included.
 //! - `command/occupant_driver_lap_shoulder_30_with_report`: the whole
@@ -26,6 +32,7 @@ use injury_sim::assemble::{assemble, System};
 use injury_sim::contact::set::{ContactState, Frame, FrameMotion};
 use injury_sim::dynamics::{aba, integrate, kinematics, Data, State};
 use injury_sim::model::load_case;
+use injury_sim::restraint::BeltState;
 use injury_sim::simulate::run;
 use nalgebra::{Isometry3, Vector3, Vector6};
 use std::fmt::Write as _;
@@ -371,6 +378,110 @@ fn bench_runs(c: &mut Criterion) {
     group.finish();
 }
 
+/// The lap-shoulder belt of tests/belt.rs (the three-wheeler retrofit
+/// webbing, μ = 0.2, retractor at the D-ring end) on a free 75 kg block.
+fn belt_case() -> String {
+    "[simulation]\nend_time = 0.01\ntime_step = 2e-5\noutput_rate = 1000.0\n\
+     [[characteristic]]\nname = \"webbing\"\n\
+     loading = [[0.0, 0.0], [0.02, 2190.0], [0.04, 6277.0], [0.06, 9051.0], [0.08, 10949.0], \
+     [0.10, 12701.0], [0.12, 14599.0], [0.25, 26934.0]]\n\
+     unloading = [[0.0, 0.0], [0.06, 0.0], [0.07, 759.0], [0.08, 2383.0], [0.09, 4652.0], \
+     [0.10, 7478.0], [0.11, 10806.0], [0.12, 14599.0], [0.25, 26934.0]]\n\
+     [[body]]\nname = \"torso\"\nmass = 75.0\nposition = [0.0, 0.0, 0.5]\ncg = [0.0, 0.0, 0.25]\n\
+     inertia = [4.0, 4.0, 1.5]\n\
+     [[joint]]\nname = \"free\"\nkind = \"free\"\nparent = \"world\"\nchild = \"torso\"\n\
+     [[belt]]\nname = \"belt\"\ncharacteristic = \"webbing\"\nfriction = 0.2\npoints = [\
+     { on = \"world\", point = [-0.1, -0.3, 0.35] }, \
+     { on = \"torso\", point = [0.1, -0.17, 0.0] }, { on = \"torso\", point = [0.1, 0.17, 0.0] }, \
+     { on = \"world\", point = [-0.05, 0.25, 0.4] }, \
+     { on = \"torso\", point = [0.15, 0.0, 0.3] }, { on = \"torso\", point = [0.05, -0.15, 0.55] }, \
+     { on = \"world\", point = [-0.15, -0.25, 1.15] }]\n\
+     retractor = { end = \"last\", spring = 5.0, lock_acceleration = 4.41, film_spool = 0.02 }\n"
+        .to_string()
+}
+
+/// The block of [`belt_case`] moving into the belt at time `t`: forward at
+/// 2 m/s, sideways at 0.3 m/s and turning at 2 rad/s about the vertical.
+struct Loading {
+    pose: Isometry3<f64>,
+}
+
+impl Loading {
+    fn at(t: f64) -> Self {
+        Loading {
+            pose: Isometry3::new(
+                Vector3::new(2.0 * t, 0.3 * t, 0.5),
+                Vector3::new(0.0, 0.0, 2.0 * t),
+            ),
+        }
+    }
+}
+
+impl FrameMotion for Loading {
+    fn pose(&self, frame: Frame) -> Isometry3<f64> {
+        match frame {
+            Frame::Body(_) => self.pose,
+            _ => Isometry3::identity(),
+        }
+    }
+    fn velocity(&self, _: Frame) -> Vector6<f64> {
+        Vector6::zeros()
+    }
+}
+
+/// Steps of 2e-5 s taken in each timed sample of [`bench_belt`].
+const BELT_STEPS: u32 = 100;
+
+fn bench_belt(c: &mut Criterion) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("belt.toml");
+    std::fs::write(&path, belt_case()).unwrap();
+    let system = assemble(&load_case(&path).unwrap()).unwrap();
+    let model = &system.belts[0];
+    let dt = 2e-5;
+    let pulse = 100.0; // locks the reel at once
+    let mut f = vec![Vector6::zeros(); 1];
+    let run = |state: &mut BeltState, from: usize, f: &mut [Vector6<f64>]| {
+        let mut lost = 0.0;
+        for i in from..from + BELT_STEPS as usize {
+            let t = (i + 1) as f64 * dt;
+            lost += state
+                .step(model, &Loading::at(t), t, pulse, dt, f)
+                .dissipated;
+        }
+        lost
+    };
+    // Snapshots: at 1 ms the reel pays out its film spool at the spring
+    // force with the lap part loaded (every point slides); at 10 ms the reel
+    // holds and the webbing takes kilonewtons, still sliding.
+    let mut state = BeltState::new(model);
+    run(&mut state, 0, &mut f);
+    let paying_out = state.clone();
+    assert!(
+        state.payout() > 0.0 && state.payout() < 0.02 && state.tension(0) > 4.0 * state.tension(5)
+    );
+    for k in 1..10 {
+        run(&mut state, k * BELT_STEPS as usize, &mut f);
+    }
+    let loaded = state.clone();
+    assert!(state.tension(0) > 1000.0 && run(&mut state.clone(), 1000, &mut f) > 0.0);
+    let mut group = c.benchmark_group("belt_step");
+    group.throughput(Throughput::Elements(BELT_STEPS.into()));
+    for (name, snapshot, from) in [
+        ("lap_shoulder_paying_out", &paying_out, 100),
+        ("lap_shoulder_loaded", &loaded, 1000),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter_batched_ref(
+                || snapshot.clone(),
+                |state| black_box(run(state, from, &mut f)),
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    group.finish();
+}
+
 /// One whole command, report included (CSV, PNG plots, kinematics picture).
 fn bench_command(
     g: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
@@ -418,5 +529,5 @@ fn bench_commands(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_steps, bench_runs, bench_commands);
+criterion_group!(benches, bench_steps, bench_belt, bench_runs, bench_commands);
 criterion_main!(benches);

@@ -63,6 +63,15 @@ impl Curve {
         self.y[i] + t * (self.y[i + 1] - self.y[i])
     }
 
+    /// y and the slope dy/dx at x (one table look-up).
+    #[inline]
+    pub fn eval_with_slope(&self, x: f64) -> (f64, f64) {
+        let i = self.segment(x);
+        let slope = (self.y[i + 1] - self.y[i]) / (self.x[i + 1] - self.x[i]);
+        let t = (x - self.x[i]) / (self.x[i + 1] - self.x[i]);
+        (self.y[i] + t * (self.y[i + 1] - self.y[i]), slope)
+    }
+
     /// Slope dy/dx at x.
     pub fn slope(&self, x: f64) -> f64 {
         let i = self.segment(x);
@@ -108,6 +117,7 @@ mod tests {
         assert_eq!(c.eval(0.5), 0.5);
         assert_eq!(c.eval(4.0), 7.0); // last slope 2
         assert_eq!(c.eval(-2.0), -4.0); // first slope 2
+        assert_eq!(c.eval_with_slope(2.0), (c.eval(2.0), 2.0));
         assert!((c.integral(1.0) - 0.5).abs() < 1e-15);
         assert!((c.integral(3.0) - (0.5 + 6.0)).abs() < 1e-15);
         assert!((c.integral(-1.0) - 1.0).abs() < 1e-15); // ∫0^-1 2x dx = 1

@@ -135,6 +135,32 @@ impl ContactLaw {
         }
     }
 
+    /// [`Self::elastic`] and its derivative with respect to the deflection
+    /// (the slope of whichever branch — loading, unloading or the
+    /// hysteresis path — gives the force; 0 where the force is clamped at 0).
+    #[inline]
+    pub fn elastic_with_slope(&self, deflection: f64, h: &History) -> (f64, f64) {
+        let (loading, loading_slope) = self.loading.eval_with_slope(deflection);
+        if loading <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let Some(u) = &self.unloading else {
+            return (loading, loading_slope);
+        };
+        let (unloading, unloading_slope) = u.eval_with_slope(deflection);
+        let lower = unloading.clamp(0.0, loading);
+        let path = h.force + self.hysteresis_slope * (deflection - h.deflection);
+        if path >= loading {
+            (loading, loading_slope)
+        } else if path > lower {
+            (path, self.hysteresis_slope)
+        } else if unloading > 0.0 && unloading < loading {
+            (lower, unloading_slope)
+        } else {
+            (lower, if unloading > 0.0 { loading_slope } else { 0.0 })
+        }
+    }
+
     /// Energy the contact would give back if unloaded now, J.
     pub fn stored_energy(&self, deflection: f64, force: f64) -> f64 {
         match &self.unloading {
@@ -352,5 +378,27 @@ mod tests {
         }
         let f = law.elastic(0.0029, &h);
         assert!((f - 0.3e5 * 0.0029).abs() < 1e-9, "{f}");
+    }
+
+    /// The slope is that of the branch giving the force: loading above the
+    /// history, the hysteresis path just below it, unloading further down,
+    /// zero in compression; the force is `elastic`'s to the bit.
+    #[test]
+    fn elastic_slope_follows_the_branch() {
+        let mut s = side(1e5);
+        s.unloading = Some(Curve::linear(0.3e5));
+        let law = ContactLaw::from_side(&s);
+        let h = History {
+            deflection: 0.003,
+            force: 300.0,
+            ..History::default()
+        };
+        let k = law.hysteresis_slope;
+        let just_below = 0.003 - 0.1 * (300.0 - 90.0) / k;
+        for (d, slope) in [(0.004, 1e5), (just_below, k), (0.001, 0.3e5), (-0.001, 0.0)] {
+            let (f, df) = law.elastic_with_slope(d, &h);
+            assert_eq!(f, law.elastic(d, &h), "{d}");
+            assert!((df - slope).abs() < 1e-9 * slope.max(1.0), "{d}: {df}");
+        }
     }
 }

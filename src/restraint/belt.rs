@@ -3,7 +3,7 @@
 //! the retractor) and applies the segment tensions to the bodies.
 
 use super::retractor::{RetractorModel, RetractorState};
-use super::root::decreasing_root;
+use super::root::newton_root;
 use super::segment::Segment;
 use super::BeltTotals;
 use crate::contact::characteristic::{ContactLaw, History};
@@ -53,6 +53,9 @@ pub struct BeltState {
     segments: Vec<Segment>,
     /// World positions of the points this step (reused buffer).
     world: Vec<Vector3<f64>>,
+    /// Capstan ratio e^(μθ) of each slip point this step (reused buffer; 1
+    /// at the other points).
+    ratio: Vec<f64>,
     retractor: RetractorState,
 }
 
@@ -83,6 +86,7 @@ impl BeltState {
         BeltState {
             segments,
             world: vec![Vector3::zeros(); model.points.len()],
+            ratio: vec![1.0; model.points.len()],
             retractor: RetractorState::default(),
         }
     }
@@ -130,6 +134,15 @@ impl BeltState {
             if law.unloading.is_some() {
                 let work = 0.5 * (s.history.force + s.force) * (s.length - s.last_length);
                 e.dissipated += work - (s.energy - before);
+            }
+        }
+        for (j, p) in model.points.iter().enumerate() {
+            if let Some(mu) = p.slip {
+                let cos = self.segments[j - 1]
+                    .dir
+                    .dot(&self.segments[j].dir)
+                    .clamp(-1.0, 1.0);
+                self.ratio[j] = (mu * cos.acos()).exp();
             }
         }
         if let Some(r) = &model.retractor {
@@ -190,8 +203,8 @@ impl BeltState {
                         e.external += input;
                         moved
                     }
-                    (_, Some(mu)) => {
-                        let (moved, work) = self.slip(law, j, mu);
+                    (_, Some(_)) => {
+                        let (moved, work) = self.slip(law, j);
                         e.dissipated += work;
                         moved
                     }
@@ -211,13 +224,9 @@ impl BeltState {
     /// webbing moved (m) and the friction work (J): the energy the move
     /// released at fixed geometry, less the share that the step's point
     /// motion put in at the previous step's webbing (see [`explicit_overshoot`]).
-    fn slip(&mut self, law: &ContactLaw, j: usize, mu: f64) -> (f64, f64) {
+    fn slip(&mut self, law: &ContactLaw, j: usize) -> (f64, f64) {
         let (a, b) = (j - 1, j);
-        let cos = self.segments[a]
-            .dir
-            .dot(&self.segments[b].dir)
-            .clamp(-1.0, 1.0);
-        let ratio = (mu * cos.acos()).exp();
+        let ratio = self.ratio[j];
         let (ta, tb) = (self.segments[a].force, self.segments[b].force);
         // Webbing flows from the slack side (`from`) to the taut side (`to`).
         let (from, to) = if tb > ratio * ta {
@@ -228,10 +237,15 @@ impl BeltState {
             return (0.0, 0.0);
         };
         let (sf, st) = (self.segments[from], self.segments[to]);
-        let moved = decreasing_root(
-            |y| st.tension_at(law, st.rest + y) - ratio * sf.tension_at(law, sf.rest - y),
+        let moved = newton_root(
+            |y| {
+                let (t_to, dt_to) = st.tension_and_slope_at(law, st.rest + y);
+                let (t_from, dt_from) = sf.tension_and_slope_at(law, sf.rest - y);
+                (t_to - ratio * t_from, dt_to + ratio * dt_from)
+            },
             0.0,
             MAX_TRANSFER * sf.rest,
+            0.0,
         );
         let before = sf.energy + st.energy;
         self.segments[from].set_rest(law, sf.rest - moved);
@@ -256,6 +270,7 @@ impl BeltState {
         let s = self.segments[k];
         let p0 = self.retractor.payout;
         let at = |p: f64| s.tension_at(law, s.rest + p - p0);
+        let at_and_slope = |p: f64| s.tension_and_slope_at(law, s.rest + p - p0);
         let (levels, count) = self.retractor.levels(r);
         let p_min = p0 - MAX_TRANSFER * s.rest;
         // The payout at which the segment goes slack: tension zero beyond it.
@@ -277,7 +292,15 @@ impl BeltState {
             } else {
                 p_slack.max(lo)
             };
-            payout = decreasing_root(|p| at(p) - force, lo, hi);
+            payout = newton_root(
+                |p| {
+                    let (t, dt) = at_and_slope(p);
+                    (t - force, dt)
+                },
+                lo,
+                hi,
+                p0.clamp(lo, hi),
+            );
             break;
         }
         let before = s.energy;

@@ -39,6 +39,15 @@ impl Segment {
         law.elastic(self.length / rest - 1.0, &self.history)
     }
 
+    /// [`Self::tension_at`] and its derivative with respect to `rest`, N/m
+    /// (≤ 0: more webbing, less tension).
+    #[inline]
+    pub fn tension_and_slope_at(&self, law: &ContactLaw, rest: f64) -> (f64, f64) {
+        let stretch = self.length / rest;
+        let (t, dt) = law.elastic_with_slope(stretch - 1.0, &self.history);
+        (t, -dt * stretch / rest)
+    }
+
     /// Sets the webbing in the segment and evaluates strain, force and energy.
     #[inline]
     pub fn set_rest(&mut self, law: &ContactLaw, rest: f64) {
