@@ -441,3 +441,22 @@ fn emit_slurm_writes_a_job_array_and_runs_nothing() {
     assert!(script.contains("study merge"), "{script}");
     assert!(!out.join("study.csv").exists());
 }
+
+/// The committed study files parse and every planned run passes its base
+/// case's checks (what `injury-sim study` verifies before the first run).
+#[test]
+fn committed_study_files_are_valid() {
+    let dir = root().join("cases/studies");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    assert!(files.len() >= 3, "{files:?}");
+    for f in files {
+        let spec = Spec::read(&f).unwrap_or_else(|e| panic!("{e}"));
+        let runs = plan::plan(&spec);
+        assert!(!runs.is_empty(), "{}", f.display());
+        study::check_plan(&spec, &runs).unwrap_or_else(|e| panic!("{e}"));
+    }
+}
