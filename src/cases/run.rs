@@ -18,6 +18,12 @@ pub fn assemble_case(case_toml: &str, out: &Path) -> Result<assemble::System, St
     assemble::assemble(&loaded).map_err(|e| e.to_string())
 }
 
+/// Writes `case_toml` as `out/case.toml` and runs it; nothing else is
+/// written (a study keeps only the criteria of the channels returned).
+pub fn simulate_case(case_toml: &str, out: &Path) -> Result<Channels, String> {
+    simulate::run(&assemble_case(case_toml, out)?).map_err(|f| f.to_string())
+}
+
 /// Writes `case_toml` as `out/case.toml`, runs it and writes
 /// `out/channels.csv`; with `kinematics_title`, also `out/kinematics.png`
 /// (snapshots every 20 ms). Returns the channels.

@@ -165,7 +165,7 @@ impl ContactModel {
                     let world = p.transformed(&pose_b);
                     if state.history[k].is_empty() {
                         geometry::contact(&ea, Surface::Plane(&world), &mut found);
-                        if state.started && world.rectangle.is_some() {
+                        if state.started && !found.is_empty() && world.rectangle.is_some() {
                             let (va, vb) = (
                                 motion.velocity(self.surfaces[pair.a].frame),
                                 motion.velocity(sb.frame),

@@ -5,8 +5,7 @@ use crate::cases::occupant::{self as occ, Belt, CrashPulse, OccupantCase, Seat};
 use crate::cases::occupant_report::run_and_report;
 use crate::cases::occupant_results::evaluate;
 use crate::cases::results::Row;
-use crate::cases::run::assemble_case;
-use crate::simulate;
+use crate::cases::run::simulate_case;
 use std::path::Path;
 
 /// The three-wheeler hitting a rigid wall with a seated Hybrid III (`cases::occupant`).
@@ -92,8 +91,7 @@ impl Base for Occupant {
         if report {
             return Ok(run_and_report(&case, root, dir)?.results.rows);
         }
-        let system = assemble_case(&case.to_toml(&root.to_string_lossy()), dir)?;
-        let channels = simulate::run(&system).map_err(|f| f.to_string())?;
+        let channels = simulate_case(&case.to_toml(&root.to_string_lossy()), dir)?;
         Ok(evaluate(&channels)?.rows)
     }
 }

@@ -4,8 +4,7 @@ use super::base::{Base, FactorDef, Point};
 use crate::cases::pedestrian::{self as ped, PedestrianCase, Side};
 use crate::cases::pedestrian_report::{evaluate_case, run_and_report};
 use crate::cases::results::Row;
-use crate::cases::run::assemble_case;
-use crate::simulate;
+use crate::cases::run::simulate_case;
 use std::path::Path;
 
 /// The three-wheeler striking the standing pedestrian (`cases::pedestrian`).
@@ -88,8 +87,7 @@ impl Base for Pedestrian {
         if report {
             return Ok(run_and_report(&case, &common, dir)?.results.rows);
         }
-        let system = assemble_case(&case.to_toml(&common.to_string_lossy()), dir)?;
-        let channels = simulate::run(&system).map_err(|f| f.to_string())?;
+        let channels = simulate_case(&case.to_toml(&common.to_string_lossy()), dir)?;
         Ok(evaluate_case(&case, &channels)?.rows)
     }
 }
