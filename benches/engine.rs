@@ -220,7 +220,7 @@ fn bumper_obj() -> String {
 fn humanoid_case(contact: bool, end_time: f64) -> String {
     let mut s = format!(
         "[simulation]\nend_time = {end_time}\ntime_step = {DT:e}\noutput_rate = 10000\n\n\
-         [[characteristic]]\nname = \"flesh\"\nstiffness = 2e5\ndamping = 50.0\nfriction = 0.3\nmax_deflection = 0.05\n\n"
+         [[characteristic]]\nname = \"flesh\"\nstiffness = 2e5\nhunt_crossley = 0.1\nfriction = 0.3\nmax_deflection = 0.05\n\n"
     );
     let mut names = Vec::new();
     for p in humanoid() {

@@ -79,7 +79,7 @@ fn hanging_mass_settles_at_the_characteristic_elongation() {
     let (m, a, h0) = (30.0, 0.3, 0.4);
     let table = sled_table();
     let case = format!(
-        "{}[[characteristic]]\nname = \"webbing\"\nloading = {table:?}\ndamping = 400.0\n\
+        "{}[[characteristic]]\nname = \"webbing\"\nloading = {table:?}\nhunt_crossley = 1.6\n\
          [[belt]]\nname = \"loop\"\ncharacteristic = \"webbing\"\nfriction = 0.2\npoints = [\
          {{ on = \"world\", point = [{}, 0.0, 0.0] }}, {{ on = \"mass\", point = [0.0, 0.0, 0.0] }}, \
          {{ on = \"world\", point = [{a}, 0.0, 0.0] }}]\n{}{}",
@@ -116,7 +116,7 @@ fn hanging_mass_settles_at_the_characteristic_elongation() {
 /// θ = π (an Atwood machine over a pin with friction μ).
 fn atwood(m1: f64, m2: f64, mu: f64, end: f64) -> String {
     format!(
-        "{}[[characteristic]]\nname = \"webbing\"\nstiffness = 2.0e4\ndamping = 100.0\n\
+        "{}[[characteristic]]\nname = \"webbing\"\nstiffness = 2.0e4\nhunt_crossley = 7.0\n\
          [[belt]]\nname = \"rope\"\ncharacteristic = \"webbing\"\nfriction = {mu}\npoints = [\
          {{ on = \"m1\", point = [0.0, 0.0, 0.0] }}, {{ on = \"world\", point = [0.0, 0.0, 0.0] }}, \
          {{ on = \"m2\", point = [0.0, 0.0, 0.0] }}]\n{}{}{}",
@@ -410,7 +410,7 @@ fn pretensioner_pulls_in_webbing() {
 fn energy_balance_closes_with_slip_and_hysteresis() {
     let table = sled_table();
     let case = format!(
-        "{}[[characteristic]]\nname = \"webbing\"\nloading = {table:?}\nunloading_factor = 0.34\ndamping = 20.0\n\
+        "{}[[characteristic]]\nname = \"webbing\"\nloading = {table:?}\nunloading_factor = 0.34\nhunt_crossley = 0.02\n\
          [[belt]]\nname = \"loop\"\ncharacteristic = \"webbing\"\nfriction = 0.2\nslack = 0.02\npoints = [\
          {{ on = \"world\", point = [-0.4, 0.0, 0.1] }}, {{ on = \"mass\", point = [0.0, 0.0, 0.0] }}, \
          {{ on = \"world\", point = [0.3, 0.0, 0.0] }}]\n{}{}",

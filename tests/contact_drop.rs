@@ -70,6 +70,41 @@ fn hysteresis_rebound_energy_matches_unloading_ratio() {
     assert!((lost[lost.len() - 1] - (e_in - e_out)).abs() < 1e-2 * e_in);
 }
 
+/// Hunt–Crossley damping on an elastic characteristic: no force at first
+/// touch (the first sample in contact carries at most 1 % of the peak,
+/// where a viscous c·v would be at its largest), and the rebound speed is
+/// the law's closed form e(α·v₀), whatever the stiffness, within 1 %.
+#[test]
+fn hunt_crossley_drop_starts_at_zero_and_rebounds_at_the_closed_form() {
+    use injury_sim::contact::characteristic::hunt_crossley_restitution;
+    for (alpha, table) in [
+        (0.2, "stiffness = 2.5e5"),
+        (
+            0.5,
+            "loading = [[0.0, 0.0], [0.01, 1000.0], [0.02, 5000.0], [0.05, 40000.0]]",
+        ),
+    ] {
+        let ch = format!("[[characteristic]]\nname = \"skin\"\n{table}\nhunt_crossley = {alpha}\n");
+        let c = run(&drop_case(&ch, PLANE, 0.0, 0.0));
+        let force = col(&c, "floor_fz (N)");
+        let peak = force.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+        let first = force.iter().find(|f| f.abs() > 0.0).expect("contact");
+        assert!(
+            first.abs() <= 0.01 * peak,
+            "first sample {first} N of peak {peak} N"
+        );
+        let z = col(&c, "ball_z (m)");
+        let n = z.len();
+        let rebound = (z[n - 1] - z[n - 2]) / 1e-5;
+        let e = hunt_crossley_restitution(alpha, V);
+        assert!(
+            (rebound / V / e - 1.0).abs() < 1e-2,
+            "alpha {alpha}: e {} vs closed form {e}",
+            rebound / V
+        );
+    }
+}
+
 /// A flat 2 m × 2 m mesh of 10 × 10 squares (200 triangles), z = 0, normals up.
 fn flat_mesh_obj() -> String {
     let n = 10;
@@ -125,7 +160,7 @@ fn sliding_sphere_ends_rolling_at_five_sevenths() {
     let sag = m * 9.81 / k;
     let case = format!(
         "[simulation]\nend_time = 0.6\ntime_step = 1e-5\noutput_rate = 1000\n\
-         [[characteristic]]\nname = \"skin\"\nstiffness = {k}\nfriction = {mu}\ndamping = 2000.0\n{}{PLANE}\
+         [[characteristic]]\nname = \"skin\"\nstiffness = {k}\nfriction = {mu}\nhunt_crossley = 200.0\n{}{PLANE}\
          [[contact]]\na = [\"ball\"]\nb = [\"ground\"]\n",
         free_body("ball", m, [0.0, 0.0, r - sag], [v0, 0.0, 0.0], r, Some("skin"))
     );
@@ -196,7 +231,7 @@ fn static_friction_holds_on_an_incline_and_releases_beyond_it() {
         let (s, c) = theta.sin_cos();
         let case = format!(
             "[simulation]\nend_time = 1.0\noutput_rate = 1000\ngravity = [{}, 0.0, {}]\n\
-             [[characteristic]]\nname = \"pad\"\nstiffness = 1e6\nfriction = {mu}\ndamping = 500.0\n\
+             [[characteristic]]\nname = \"pad\"\nstiffness = 1e6\nfriction = {mu}\nhunt_crossley = 50.0\n\
              [[body]]\nname = \"puck\"\nmass = 1.0\nposition = [0.0, 0.0, {}]\ninertia = [0.0026, 0.0026, 0.004]\n\
              [[body.ellipsoid]]\nname = \"puck_e\"\nsemi_axes = [0.1, 0.1, 0.02]\ncharacteristic = \"pad\"\n\
              [[joint]]\nname = \"free\"\nkind = \"free\"\nparent = \"world\"\nchild = \"puck\"\n\

@@ -223,9 +223,11 @@ fn every_case_closes_the_energy_balance_and_writes_the_report() {
 }
 
 /// The seed study's finding: padding the knee contact zone lowers the femur
-/// load (50 mm of the interior EPP padding: the foam's plateau, 4.4–5.0 kN,
-/// caps the knee force below the rigid zone's peak), and the report says by
-/// how much against the same case unpadded.
+/// load. 50 mm of the interior EPP padding caps the knee contact force near
+/// the foam's plateau (4.4–5.0 kN, then the zone behind), well below the
+/// rigid zone's peak; the femur load, which also carries the lower leg's
+/// loads through the knee, falls less. The report says by how much against
+/// the same case unpadded.
 #[test]
 fn knee_padding_lowers_the_peak_femur_force() {
     let dir = tempfile::tempdir().unwrap();
@@ -238,15 +240,23 @@ fn knee_padding_lowers_the_peak_femur_force() {
     let effect = padding_effect(&case, &padded, Path::new(ROOT), &out).unwrap();
     assert!(out.join("padding_effect.csv").is_file() && out.join("unpadded/summary.csv").is_file());
     for side in ["left", "right"] {
-        let row = effect
-            .iter()
-            .find(|r| r.quantity == format!("femur force {side}"))
-            .expect("femur row");
-        let unpadded: f64 = row.note.split_whitespace().nth(1).unwrap().parse().unwrap();
+        let change = |quantity: &str| {
+            let row = effect
+                .iter()
+                .find(|r| r.quantity == format!("{quantity} {side}"))
+                .expect("padding effect row");
+            let unpadded: f64 = row.note.split_whitespace().nth(1).unwrap().parse().unwrap();
+            (row.value, unpadded)
+        };
+        let (knee, knee_rigid) = change("knee contact force");
         assert!(
-            row.value < 0.9 * unpadded,
-            "{side}: padded {} kN vs unpadded {unpadded} kN",
-            row.value
+            knee < 0.9 * knee_rigid && knee < 6.0,
+            "{side}: knee contact padded {knee} kN vs unpadded {knee_rigid} kN"
+        );
+        let (femur, femur_rigid) = change("femur force");
+        assert!(
+            femur < femur_rigid,
+            "{side}: femur padded {femur} kN vs unpadded {femur_rigid} kN"
         );
     }
 }

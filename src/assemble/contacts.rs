@@ -1,7 +1,7 @@
 //! Contact surfaces and pairs: characteristics compiled to force laws,
 //! surfaces placed on their frames, pair lists expanded from names.
 
-use crate::contact::characteristic::{ContactLaw, Side};
+use crate::contact::characteristic::{self, ContactLaw, Side};
 use crate::contact::geometry::{read_mesh, Plane, TriMeshSurface};
 use crate::contact::set::{ContactModel, Frame, PairModel, Shape, SurfaceModel};
 use crate::curve::Curve;
@@ -115,7 +115,7 @@ pub(super) fn characteristics(
         let side = Side {
             loading: loading.scaled(c.scale),
             unloading: unloading.map(|u| u.scaled(c.scale)),
-            damping: c.damping,
+            hunt_crossley: characteristic::constant(c.hunt_crossley),
             friction: c.friction,
             max_deflection,
             bottom_out: None,

@@ -1,6 +1,13 @@
 //! Contact force law (MADYMO style): loading table, unloading path with a
-//! hysteresis slope, viscous damping, regularised Coulomb friction; series
-//! combination of two sides and of a padding layer over a structure.
+//! hysteresis slope, Hunt–Crossley damping, Coulomb friction with sticking;
+//! series combination of two sides and of a padding layer over a structure.
+//!
+//! Damping follows Hunt & Crossley (1975): F = f(δ)·(1 + α·δ̇), with f the
+//! elastic (table) force. It vanishes at first touch, where f(0) = 0, and grows
+//! with the deflection, as a real material's does; a viscous c·δ̇ term would be
+//! fully present at δ = 0 and give a force step no material produces. For an
+//! elastic law the coefficient of restitution depends on α·v₀ alone
+//! ([`hunt_crossley_restitution`]).
 
 use crate::curve::Curve;
 use nalgebra::Vector3;
@@ -19,8 +26,10 @@ pub struct ContactLaw {
     pub unloading: Option<Curve>,
     /// Slope of the path from the loading to the unloading curve, N/m.
     pub hysteresis_slope: f64,
-    /// N·s/m.
-    pub damping: f64,
+    /// Hunt–Crossley factor α against the deflection, s/m (constant for one
+    /// side; for two sides in series the average of theirs weighted by each
+    /// side's share of the deflection, so that each dissipates its own part).
+    pub hunt_crossley: Curve,
     pub friction: f64,
     /// Deflection beyond which the run is declared diverged, m.
     pub max_deflection: f64,
@@ -31,7 +40,8 @@ pub struct ContactLaw {
 pub struct Side {
     pub loading: Curve,
     pub unloading: Option<Curve>,
-    pub damping: f64,
+    /// Hunt–Crossley factor α against this side's deflection, s/m.
+    pub hunt_crossley: Curve,
     pub friction: f64,
     pub max_deflection: f64,
     /// Deflection at which this side bottoms out (padding thickness).
@@ -43,7 +53,14 @@ pub struct Side {
 /// What the law remembers of a contact between steps.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct History {
+    /// Deflection of the characteristic (the penetration less `offset`), m.
     pub deflection: f64,
+    /// Penetration at which the characteristic starts, m: zero for a contact
+    /// that began at first touch; for one that appeared already penetrated
+    /// (round a surface's edge, onto a feature with no history), the depth
+    /// beyond one step's approach, so that it starts unloaded and creates no
+    /// energy. It follows the penetration down when that becomes smaller.
+    pub offset: f64,
     /// Elastic (table) force at that deflection, N.
     pub force: f64,
     /// Stretch of the tangential stick spring, m (world, in the tangent plane).
@@ -74,7 +91,7 @@ impl ContactLaw {
             hysteresis_slope: side
                 .hysteresis_slope
                 .unwrap_or(DEFAULT_HYSTERESIS_FACTOR * slope),
-            damping: side.damping,
+            hunt_crossley: side.hunt_crossley.clone(),
             friction: side.friction,
             max_deflection: side.max_deflection,
         }
@@ -92,10 +109,7 @@ impl ContactLaw {
                 b.bottom_out,
             )),
         };
-        let damping = match (a.damping, b.damping) {
-            (x, y) if x > 0.0 && y > 0.0 => x * y / (x + y),
-            (x, y) => x.max(y),
-        };
+        let hunt_crossley = series_damping(a, b, &loading);
         let default_slope = DEFAULT_HYSTERESIS_FACTOR * loading.max_slope();
         let hysteresis_slope = match (a.hysteresis_slope, b.hysteresis_slope) {
             (Some(x), Some(y)) => x * y / (x + y),
@@ -106,7 +120,7 @@ impl ContactLaw {
             loading,
             unloading,
             hysteresis_slope,
-            damping,
+            hunt_crossley,
             friction: a.friction.max(b.friction),
             max_deflection: a.max_deflection.min(a.bottom_out.unwrap_or(f64::INFINITY))
                 + b.max_deflection.min(b.bottom_out.unwrap_or(f64::INFINITY)),
@@ -118,6 +132,17 @@ impl ContactLaw {
         History {
             deflection,
             force: self.loading.eval(deflection).max(0.0),
+            ..History::default()
+        }
+    }
+
+    /// The history of a contact that appears during the run at `depth`,
+    /// closing at `rate`: penetration beyond one step's approach
+    /// (`rate`·`dt`) did not come from loading this contact, so the
+    /// characteristic starts there (`offset`) and the contact starts unloaded.
+    pub fn appearing(depth: f64, rate: f64, dt: f64) -> History {
+        History {
+            offset: (depth - rate.max(0.0) * dt).max(0.0),
             ..History::default()
         }
     }
@@ -172,10 +197,11 @@ impl ContactLaw {
         }
     }
 
-    /// Normal force magnitude from elastic force and deflection rate (never pulling).
+    /// Normal force magnitude from the elastic force at `deflection` and the
+    /// deflection rate: f·(1 + α·δ̇), never pulling.
     #[inline]
-    pub fn normal_force(&self, elastic: f64, rate: f64) -> f64 {
-        (elastic + self.damping * rate).max(0.0)
+    pub fn normal_force(&self, elastic: f64, deflection: f64, rate: f64) -> f64 {
+        (elastic * (1.0 + self.hunt_crossley.eval(deflection) * rate)).max(0.0)
     }
 
     /// Coulomb friction with sticking (an elastic–plastic, "bristle" model):
@@ -227,7 +253,7 @@ impl Side {
         Side {
             loading: law.loading.clone(),
             unloading: law.unloading.clone(),
-            damping: law.damping,
+            hunt_crossley: law.hunt_crossley.clone(),
             friction: law.friction,
             max_deflection: law.max_deflection,
             bottom_out: None,
@@ -240,13 +266,78 @@ impl Side {
         Side {
             loading: Curve::new(&[[0.0, 0.0], [1e-12, 0.0], [1.0, 1e18]]),
             unloading: None,
-            damping: 0.0,
+            hunt_crossley: constant(0.0),
             friction: 0.0,
             max_deflection: 0.0,
             bottom_out: None,
             hysteresis_slope: None,
         }
     }
+}
+
+/// A constant Hunt–Crossley factor α (s/m) as a curve.
+pub fn constant(alpha: f64) -> Curve {
+    Curve::new(&[[0.0, alpha], [1.0, alpha]])
+}
+
+/// α of two sides in series, against the combined deflection: each side
+/// dissipates α_i·F·δ̇_i, and the two deflect in proportion to their
+/// compliances, so α = (α_a·δ_a + α_b·δ_b)/(δ_a + δ_b) at the same force.
+fn series_damping(a: &Side, b: &Side, combined: &Curve) -> Curve {
+    if a.hunt_crossley == b.hunt_crossley {
+        return a.hunt_crossley.clone();
+    }
+    let (alpha_a, alpha_b) = (&a.hunt_crossley, &b.hunt_crossley);
+    let mut rows: Vec<[f64; 2]> = Vec::new();
+    for (d, f) in combined.points().filter(|p| p.0 > 0.0) {
+        let da = inverse(&a.loading, a.bottom_out, f).0;
+        let db = inverse(&b.loading, b.bottom_out, f).0;
+        let sum = da + db;
+        let alpha = if sum > 0.0 && sum.is_finite() {
+            (alpha_a.eval(da) * da + alpha_b.eval(db) * db) / sum
+        } else {
+            alpha_a.eval(0.0).max(alpha_b.eval(0.0))
+        };
+        rows.push([d, alpha]);
+    }
+    match rows.as_slice() {
+        [] => constant(alpha_a.eval(0.0).max(alpha_b.eval(0.0))),
+        [only] => constant(only[1]),
+        _ => {
+            // Constant beyond the ends, not extrapolated.
+            let (first, last) = (rows[0], rows[rows.len() - 1]);
+            rows.insert(0, [first[0] - 1.0, first[1]]);
+            rows.insert(1, [first[0] - 0.5, first[1]]);
+            rows.push([last[0] + 0.5, last[1]]);
+            rows.push([last[0] + 1.0, last[1]]);
+            Curve::new(&rows)
+        }
+    }
+}
+
+/// Coefficient of restitution of a Hunt–Crossley contact with an elastic
+/// (non-hysteretic) characteristic struck at `speed`: the rebound speed
+/// v₁ solves α·v₀ − ln(1 + α·v₀) = −α·v₁ − ln(1 − α·v₁), whatever the
+/// characteristic and the mass (from m·v·dv = −f(δ)(1 + α·v)·dδ integrated
+/// from first touch to separation). Returns v₁ / v₀.
+pub fn hunt_crossley_restitution(alpha: f64, speed: f64) -> f64 {
+    let x = alpha * speed;
+    if x <= 0.0 {
+        return 1.0;
+    }
+    let target = x - x.ln_1p();
+    // g(y) = −y − ln(1 − y) rises from 0 at y = 0 to ∞ at y = 1.
+    let g = |y: f64| -y - (-y).ln_1p();
+    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi) / x
 }
 
 /// Deflection of curve `c` at force `f`: the range of x with c(x) = f (a
@@ -326,7 +417,7 @@ mod tests {
         Side {
             loading: Curve::linear(k),
             unloading: None,
-            damping: 0.0,
+            hunt_crossley: constant(0.0),
             friction: 0.0,
             max_deflection: f64::INFINITY,
             bottom_out: None,
@@ -378,6 +469,31 @@ mod tests {
         }
         let f = law.elastic(0.0029, &h);
         assert!((f - 0.3e5 * 0.0029).abs() < 1e-9, "{f}");
+    }
+
+    /// Small α·v₀: e ≈ 1 − (2/3)·α·v₀ (Hunt & Crossley's own result for the
+    /// Hertz contact, here independent of the characteristic); none: e = 1.
+    #[test]
+    fn hunt_crossley_restitution_limits() {
+        assert_eq!(hunt_crossley_restitution(0.0, 5.0), 1.0);
+        let x = 1e-3;
+        let e = hunt_crossley_restitution(x, 1.0);
+        assert!((1.0 - e - 2.0 / 3.0 * x).abs() < x * x, "{e}"); // next term O(x²)
+                                                                 // Large α·v₀: the rebound speed tends to 1/α (e·x → 1).
+        let e = hunt_crossley_restitution(100.0, 1.0);
+        assert!(e * 100.0 > 0.99 && e * 100.0 <= 1.0, "{e}");
+    }
+
+    /// Series damping weights each side's α by its share of the deflection.
+    #[test]
+    fn series_damping_is_deflection_weighted() {
+        let mut a = side(1e5);
+        a.hunt_crossley = constant(0.4);
+        let b = side(3e5); // α = 0
+        let law = ContactLaw::series(&a, &b);
+        // Deflections share 3:1 (compliance), so α = 0.4 · 3/4.
+        let alpha = law.hunt_crossley.eval(0.01);
+        assert!((alpha - 0.3).abs() < 1e-9, "{alpha}");
     }
 
     /// The slope is that of the branch giving the force: loading above the

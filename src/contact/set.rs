@@ -215,19 +215,26 @@ impl ContactModel {
             }
             for c in &found {
                 let law = &pair.law;
-                let h = recall(&previous, c).unwrap_or(match state.started {
-                    true => History::default(),
-                    false => law.on_loading_curve(c.depth),
-                });
-                let elastic = law.elastic(c.depth, &h);
                 let p = c.point.coords;
                 let rel = point_velocity(&va, &p) - point_velocity(&vb, &p);
                 let rate = -rel.dot(&c.normal);
-                let normal = law.normal_force(elastic, rate);
+                let h = recall(&previous, c).unwrap_or_else(|| match state.started {
+                    true => ContactLaw::appearing(c.depth, rate, self.time_step),
+                    false => law.on_loading_curve(c.depth),
+                });
+                let offset = h.offset.min(c.depth);
+                let deflection = c.depth - offset;
+                let elastic = law.elastic(deflection, &h);
+                let normal = law.normal_force(elastic, deflection, rate);
                 let slip = rel + c.normal * rate;
+                let stiffness = if deflection > 0.0 {
+                    elastic / deflection
+                } else {
+                    0.0
+                };
                 let fr = law.friction(
                     normal,
-                    elastic / c.depth,
+                    stiffness,
                     &slip,
                     &c.normal,
                     &h.stick,
@@ -239,11 +246,12 @@ impl ContactModel {
                 state.pair_force[k] += force;
                 add_force(f_ext, sb.frame, &p, &(-force));
 
-                let stored = law.stored_energy(c.depth, elastic);
+                let stored = law.stored_energy(deflection, elastic);
                 if law.unloading.is_some() {
                     let stored_before = law.stored_energy(h.deflection, h.force);
-                    totals.hysteresis_loss += 0.5 * (elastic + h.force) * (c.depth - h.deflection)
-                        - (stored - stored_before);
+                    totals.hysteresis_loss +=
+                        0.5 * (elastic + h.force) * (deflection - h.deflection)
+                            - (stored - stored_before);
                 }
                 // The stick spring's energy is stored, not yet dissipated.
                 totals.stored += stored + fr.stick_energy;
@@ -258,7 +266,8 @@ impl ContactModel {
                     c.point,
                     c.normal,
                     History {
-                        deflection: c.depth,
+                        deflection,
+                        offset,
                         force: elastic,
                         stick: fr.stick,
                         stick_energy: fr.stick_energy,

@@ -116,9 +116,10 @@ pub struct Characteristic {
     pub unloading_factor: Option<f64>,
     /// Slope of the path between loading and unloading curves, N/m (default 100 × the steepest loading slope).
     pub hysteresis_slope: Option<f64>,
-    /// Viscous damping, N·s/m, on the rate of deflection.
+    /// Hunt–Crossley damping factor α, s/m (belt webbing: s, on the strain
+    /// rate): the force is f(δ)·(1 + α·δ̇), zero at first touch.
     #[serde(default)]
-    pub damping: f64,
+    pub hunt_crossley: f64,
     /// Coulomb friction coefficient.
     #[serde(default)]
     pub friction: f64,
@@ -373,8 +374,8 @@ pub struct Contact {
 /// A multibody seat belt: webbing along a path of points on the world (the
 /// vehicle in occupant cases) and on bodies, cut into massless segments
 /// between consecutive points. `characteristic` names a `[[characteristic]]`
-/// whose loading rows are [strain (-), force (N)]; its `damping` is N per
-/// unit strain rate.
+/// whose loading rows are [strain (-), force (N)]; its `hunt_crossley` acts
+/// on the strain rate (s).
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Belt {

@@ -170,7 +170,7 @@ fn characteristic(c: &Characteristic) -> Result<(), ModelError> {
     if let Some(k) = c.hysteresis_slope {
         positive(&c.file, &f("hysteresis_slope"), k)?;
     }
-    non_negative(&c.file, &f("damping"), c.damping)?;
+    non_negative(&c.file, &f("hunt_crossley"), c.hunt_crossley)?;
     non_negative(&c.file, &f("friction"), c.friction)?;
     positive(&c.file, &f("scale"), c.scale)?;
     if let Some(d) = c.max_deflection {

@@ -152,7 +152,7 @@ impl BeltState {
         for s in self.segments.iter_mut() {
             let rate = (s.strain - s.history.deflection) / dt;
             s.tension = if s.strain > 0.0 {
-                (s.force + law.damping * rate).max(0.0)
+                law.normal_force(s.force, s.strain, rate)
             } else {
                 0.0
             };
