@@ -195,6 +195,94 @@ fn missing_and_malformed_mesh() {
     assert!(err.contains("bad.stl"), "{err}");
 }
 
+/// A square of two triangles (1-2-3, 1-3-4) plus `extra` faces.
+fn square_obj(extra: &str) -> String {
+    format!("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\nf 1 2 3\nf 1 3 4\n{extra}")
+}
+
+/// Mesh faults that double a stiffness or let a ball through: each names
+/// the file and the triangle.
+#[test]
+fn duplicated_flipped_and_non_manifold_triangles() {
+    let mesh = GOOD.replace(
+        "shape = \"plane\"\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]",
+        "shape = \"mesh\"\nfile = \"m.obj\"",
+    );
+    for (extra, needles) in [
+        ("f 3 1 2\n", &["m.obj", "triangle 2 repeats triangle 0"][..]),
+        (
+            "f 1 3 5\n",
+            &[
+                "m.obj",
+                "triangle 2: edge 0-2 is shared by more than two triangles",
+            ][..],
+        ),
+        (
+            "f 2 3 5\n",
+            &["m.obj", "triangle 2 is wound against its neighbour 0"][..],
+        ),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("m.obj"), square_obj(extra)).unwrap();
+        let err = fails(dir.path(), &mesh);
+        for n in needles {
+            assert!(err.contains(n), "{err:?} should mention {n:?}");
+        }
+    }
+}
+
+/// A linear characteristic has no table to end, so without
+/// `max_deflection` a ball could sink through the surface silently; its
+/// deepest allowed penetration is the ellipsoid's smallest semi-axis, and a
+/// run that gets there stops with the usual message.
+#[test]
+fn linear_pad_without_bottoming_stops_at_the_ball_s_size() {
+    let soft = GOOD
+        .replace(
+            "loading = [[0.0, 0.0], [0.01, 1000.0], [0.02, 3000.0]]",
+            "stiffness = 10.0",
+        )
+        .replace("end_time = 0.05", "end_time = 1.0");
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("case.toml"), soft).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+        .args(["run", "case.toml", "--out", "out"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("deeper than its characteristic allows (0.1000 m)"),
+        "{err}"
+    );
+}
+
+/// An unloading table above the loading table would give energy back that
+/// was never put in.
+#[test]
+fn unloading_above_loading() {
+    check(
+        &GOOD.replace(
+            "loading = [[0.0, 0.0], [0.01, 1000.0], [0.02, 3000.0]]",
+            "loading = [[0.0, 0.0], [0.01, 1000.0], [0.02, 3000.0]]\nunloading = [[0.0, 0.0], [0.01, 1500.0], [0.02, 2000.0]]",
+        ),
+        &["characteristic 'skin' unloading", "0.01", "above the loading"],
+    );
+}
+
+/// The same pair in two contacts would count its force twice.
+#[test]
+fn the_same_pair_twice() {
+    check(
+        &GOOD.replace(
+            "[[contact]]\na = [\"ball\"]\nb = [\"ground\"]",
+            "[[contact]]\na = [\"ball\"]\nb = [\"ground\"]\n[[contact]]\nname = \"again\"\na = [\"ball_e\"]\nb = [\"ground\"]",
+        ),
+        &["contact 'again'", "ball_e", "ground", "already"],
+    );
+}
+
 #[test]
 fn initial_penetration_deeper_than_table() {
     check(

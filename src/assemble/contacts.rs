@@ -74,6 +74,24 @@ pub fn build(
                 if let Some(mu) = c.friction {
                     law.friction = mu;
                 }
+                if !law.max_deflection.is_finite() {
+                    // A linear characteristic has no table end: the ellipsoid
+                    // cannot sink deeper than its own smallest semi-axis.
+                    if let Shape::Ellipsoid { semi_axes, .. } = &s.list[ia].shape {
+                        law.max_deflection = semi_axes.min();
+                    }
+                }
+                if let Some(first) = pairs.iter().find(|p: &&PairModel| p.a == ia && p.b == ib) {
+                    return Err(ModelError::invalid(
+                        &c.file,
+                        &format!("contact '{}'", groups[group]),
+                        format!("{} / {}", s.list[ia].name, s.list[ib].name),
+                        &format!(
+                            "this pair is already in contact '{}'; its force would count twice",
+                            groups[first.group]
+                        ),
+                    ));
+                }
                 pairs.push(PairModel {
                     a: ia,
                     b: ib,

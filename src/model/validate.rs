@@ -3,6 +3,7 @@
 
 use super::error::ModelError;
 use super::types::*;
+use crate::curve::Curve;
 use std::path::Path;
 
 /// Checks every element of a merged case.
@@ -132,6 +133,34 @@ fn pulse(p: &Pulse, file: &Path) -> Result<(), ModelError> {
     }
 }
 
+/// An unloading table must lie on or below the loading curve (at every
+/// breakpoint of either, up to rounding): above it, unloading would give back
+/// energy that loading never put in.
+fn unloading_below_loading(c: &Characteristic, unloading: &[[f64; 2]]) -> Result<(), ModelError> {
+    let loading = match (&c.loading, c.stiffness) {
+        (Some(t), _) => Curve::new(t),
+        (None, Some(k)) => Curve::linear(k),
+        (None, None) => return Ok(()),
+    };
+    let unload = Curve::new(unloading);
+    let xs = unloading
+        .iter()
+        .map(|r| r[0])
+        .chain(loading.points().map(|p| p.0));
+    for x in xs.filter(|x| *x >= 0.0 && *x <= unload.x_max()) {
+        let (u, l) = (unload.eval(x), loading.eval(x));
+        if u > l + 1e-9 * l.abs().max(1.0) {
+            return Err(ModelError::invalid(
+                &c.file,
+                format!("characteristic '{}' unloading", c.name),
+                [x, u],
+                format!("lies above the loading curve there ({l} N): unloading would give back energy never put in"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn characteristic(c: &Characteristic) -> Result<(), ModelError> {
     let f = |n: &str| format!("characteristic '{}' {n}", c.name);
     match (&c.loading, c.stiffness) {
@@ -148,6 +177,7 @@ fn characteristic(c: &Characteristic) -> Result<(), ModelError> {
     }
     if let Some(t) = &c.unloading {
         curve(&c.file, &f("unloading"), t)?;
+        unloading_below_loading(c, t)?;
         if c.unloading_factor.is_some() {
             return Err(ModelError::invalid(
                 &c.file,

@@ -4,14 +4,24 @@
 //! Preprocessing (once, when the mesh is built) groups the mesh into the
 //! features a contact can belong to:
 //! - a **patch** is a maximal edge-connected set of coplanar triangles
-//!   (normals within 1e-12 in cosine of the patch's first triangle, vertices
-//!   within 1e-12·size of its plane); all its triangles share one normal and
+//!   (normals within 0.5° of the patch's first triangle, vertices within
+//!   1e-6 of the mesh's bounding-box diagonal of its plane: the rounding of
+//!   a mesh written with 6 decimals or as float32, as CAD and FE tools write
+//!   them, but not a real fold); all its triangles share one normal and
 //!   offset, so a flat region meshed into many triangles behaves exactly like
 //!   one plane and yields at most one contact, whichever triangle finds it;
 //! - a **crease** is the line where two patches meet along manifold, convex
 //!   edges (the neighbour's triangle lies behind the plane);
 //! - a **corner** is an interior vertex (closed fan of manifold edges) where
-//!   at least three patches meet.
+//!   at least three patches meet;
+//! - a **valley** is a pair of patches meeting along a concave edge (the
+//!   neighbour's triangle lies in front of the plane): contacts with both
+//!   are one contact (see `mesh_contact`).
+//!
+//! A mesh is rejected, naming the triangle, when it is empty, not finite,
+//! has a degenerate or duplicated triangle, an edge used by more than two
+//! triangles (non-manifold) or two neighbours wound against each other
+//! (their normals would point to opposite sides).
 
 use super::mesh_io::MeshDataError as DataError;
 use nalgebra::{Point3, Vector3};
@@ -135,10 +145,17 @@ pub struct TriMeshSurface {
     pub(crate) segments: Vec<Segment>,
     pub(crate) corners: Vec<Corner>,
     pub(crate) neighbours: Vec<u32>,
+    /// Patch pairs (lower first, sorted) meeting along a concave edge.
+    pub(crate) valleys: Vec<(u32, u32)>,
     pub(crate) bvh: Bvh,
 }
 
-const COPLANAR_COS: f64 = 1.0 - 1e-12;
+/// Largest angle between two triangles of one flat patch: cos 0.5°.
+const COPLANAR_COS: f64 = 0.999_961_923_064_171;
+/// Largest distance of a patch's vertex from its plane, as a fraction of the
+/// mesh's bounding-box diagonal (float32 rounding is 6e-8 of a coordinate).
+const FLAT_TOL: f64 = 1e-6;
+/// Rounding slack of the inclusive geometric tests, same fraction.
 const REL_TOL: f64 = 1e-12;
 
 /// Checks that a mesh is usable: non-empty, finite coordinates, indices in
@@ -172,6 +189,36 @@ pub(crate) fn validate(vertices: &[Point3<f64>], triangles: &[[u32; 3]]) -> Resu
             return Err(DataError::Degenerate { triangle: t });
         }
     }
+    let mut seen: BTreeMap<[u32; 3], usize> = BTreeMap::new();
+    for (t, tri) in triangles.iter().enumerate() {
+        let mut key = *tri;
+        key.sort_unstable();
+        if let Some(&first) = seen.get(&key) {
+            return Err(DataError::Duplicate { triangle: t, first });
+        }
+        seen.insert(key, t);
+    }
+    let mut directed: BTreeMap<(u32, u32), usize> = BTreeMap::new();
+    for (t, tri) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let edge = (tri[k], tri[(k + 1) % 3]);
+            // An edge used twice in one direction: a third triangle on it
+            // (non-manifold) when the other direction is used too, else two
+            // neighbours wound against each other.
+            if let Some(&other) = directed.get(&edge) {
+                let undirected = directed.contains_key(&(edge.1, edge.0));
+                return Err(match undirected {
+                    true => DataError::NonManifold {
+                        triangle: t,
+                        a: edge.0,
+                        b: edge.1,
+                    },
+                    false => DataError::Winding { triangle: t, other },
+                });
+            }
+            directed.insert(edge, t);
+        }
+    }
     Ok(())
 }
 
@@ -185,6 +232,7 @@ impl TriMeshSurface {
             .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
         // Rounding slack for inclusive tests: 1e-12 × bounding-box diagonal.
         let slack = REL_TOL * (hi - lo).norm();
+        let flat = FLAT_TOL * (hi - lo).norm();
         let cross: Vec<Vector3<f64>> = triangles
             .iter()
             .map(|t| {
@@ -192,7 +240,8 @@ impl TriMeshSurface {
             })
             .collect();
         let adjacency = adjacency(triangles);
-        let (patch_of, patches) = flood_patches(&v, triangles, &cross, &adjacency, slack);
+        let (patch_of, patches) = flood_patches(&v, triangles, &cross, &adjacency, flat);
+        let mut valleys = Vec::new();
         let mut creases = Vec::new();
         let mut crease_of = BTreeMap::new();
         let mut owned_segments = Vec::new();
@@ -223,7 +272,10 @@ impl TriMeshSurface {
                     n2.cross(&e)
                 };
                 if e.norm() < 1e-9 || outward.dot(&m) <= 0.0 {
-                    return plain; // parallel or concave: faces overlap, no crease
+                    // Concave (or parallel): no crease; contacts with both
+                    // patches near this edge are merged into one.
+                    valleys.push((p1, p2));
+                    return plain;
                 }
                 let c = *crease_of.entry((p1, p2)).or_insert_with(|| {
                     creases.push(make_crease(a, n1, n2));
@@ -262,6 +314,8 @@ impl TriMeshSurface {
                 corners: 0..0,
             });
         }
+        valleys.sort_unstable();
+        valleys.dedup();
         let segments = group_by_owner(owned_segments, &mut faces, |f| &mut f.segments);
         let (owned_corners, neighbours) = find_corners(v.len(), triangles, &adjacency, &patch_of);
         let corners = group_by_owner(owned_corners, &mut faces, |f| &mut f.corners);
@@ -283,8 +337,14 @@ impl TriMeshSurface {
             segments,
             corners,
             neighbours,
+            valleys,
             bvh,
         })
+    }
+
+    /// Whether patches `p` and `q` meet along a concave edge.
+    pub(crate) fn is_valley(&self, p: u32, q: u32) -> bool {
+        self.valleys.binary_search(&(p.min(q), p.max(q))).is_ok()
     }
 
     /// Number of triangles.
@@ -333,7 +393,7 @@ fn flood_patches(
     triangles: &[[u32; 3]],
     cross: &[Vector3<f64>],
     adjacency: &[[Option<usize>; 3]],
-    slack: f64,
+    flat: f64,
 ) -> (Vec<u32>, Vec<Patch>) {
     let mut patch_of = vec![u32::MAX; triangles.len()];
     let mut patches = Vec::new();
@@ -353,7 +413,7 @@ fn flood_patches(
                 let flat = cross[g].normalize().dot(&n0) >= COPLANAR_COS
                     && triangles[g]
                         .iter()
-                        .all(|&i| n0.dot(&(v[i as usize] - p0)).abs() <= slack);
+                        .all(|&i| n0.dot(&(v[i as usize] - p0)).abs() <= flat);
                 if patch_of[g] == u32::MAX && flat {
                     patch_of[g] = id;
                     stack.push(g);

@@ -25,6 +25,15 @@
 //!    vertex lies strictly behind the normal (the normal is in the corner's
 //!    normal cone) and the centre is in front (feature = vertex).
 //!
+//! 4. **Valley** (patches meeting along a concave edge, e.g. a quad folded
+//!    0.4° along its diagonal). Face contacts with two or more patches joined
+//!    by concave edges are one penetration of one solid, so they become one
+//!    contact: the minimum translation t with n_i·t ≥ depth_i for every
+//!    patch i (the distance to the free wedge, found by trying each set of
+//!    one to three active planes), normal t/|t|. Where only one plane binds
+//!    this is that face's contact, so the merge is continuous; a ball on a
+//!    near-flat fold is pushed as by one plane, not twice.
+//!
 //! Crease segments and corners are examined by their lowest-index triangle
 //! only, and only when that triangle's plane is penetrated (necessary: its
 //! normal bounds the minimum from above) and its deepest point `x` lies
@@ -41,12 +50,17 @@ use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::Vector;
 
 /// A contact in mesh-local coordinates.
+#[derive(Debug, Clone, Copy)]
 struct Local {
     depth: f64,
     normal: Vector3<f64>,
     point: Vector3<f64>,
     feature: u64,
 }
+
+/// Most face contacts of one ellipsoid with one mesh that are merged across
+/// valleys (more are kept as they are).
+const MAX_FACES: usize = 8;
 
 /// Appends the contacts of ellipsoid `e` with mesh `m` placed by `pose`
 /// (world ← mesh local) to `out`; at most one per feature. Allocates
@@ -76,6 +90,9 @@ pub fn ellipsoid_mesh(
             });
         }
     };
+    // Face contacts wait for the valley merge: (contact, patch).
+    let mut faces = [(None::<Local>, 0u32); MAX_FACES];
+    let mut n_faces = 0;
     for t in m.bvh.intersect_aabb(&aabb) {
         let face = &m.faces[t as usize];
         let patch = &m.patches[face.patch as usize];
@@ -85,12 +102,19 @@ pub fn ellipsoid_mesh(
         }
         let beyond = face.beyond(&plunge.deepest);
         if plunge.is_contact() && face.inside(&beyond) {
-            push(Local {
+            let l = Local {
                 depth: plunge.depth,
                 normal: patch.normal,
                 point: plunge.surface_point(&patch.normal),
                 feature: patch.feature,
-            });
+            };
+            let known = faces[..n_faces].iter().any(|f| f.1 == face.patch);
+            if !known && n_faces < MAX_FACES {
+                faces[n_faces] = (Some(l), face.patch);
+                n_faces += 1;
+            } else if !known {
+                push(l);
+            }
         }
         let segments = m.segments[face.segments.clone()].iter();
         for seg in segments.filter(|s| beyond[s.slot] > 0.0) {
@@ -110,6 +134,113 @@ pub fn ellipsoid_mesh(
                 .map(&mut push);
         }
     }
+    merge_valleys(m, &frame, &mut faces[..n_faces]);
+    faces[..n_faces].iter().filter_map(|f| f.0).for_each(push);
+}
+
+/// Replaces each group of face contacts joined by valleys with one contact
+/// (see the module doc); the group's lowest feature id names it.
+fn merge_valleys(m: &TriMeshSurface, frame: &SupportFrame, faces: &mut [(Option<Local>, u32)]) {
+    let n = faces.len();
+    if n < 2 || m.valleys.is_empty() {
+        return;
+    }
+    // Group by valley connection (union by smallest index; n ≤ MAX_FACES).
+    let mut group: [usize; MAX_FACES] = std::array::from_fn(|i| i);
+    for i in 0..n {
+        for j in i + 1..n {
+            if m.is_valley(faces[i].1, faces[j].1) {
+                let (gi, gj) = (group[i], group[j]);
+                let (keep, drop) = (gi.min(gj), gi.max(gj));
+                group[..n]
+                    .iter_mut()
+                    .filter(|g| **g == drop)
+                    .for_each(|g| *g = keep);
+            }
+        }
+    }
+    for g in 0..n {
+        let Some(first) = faces[g].0 else { continue };
+        let mut members = [first; MAX_FACES];
+        let mut count = 0;
+        for l in (0..n).filter(|&i| group[i] == g).filter_map(|i| faces[i].0) {
+            members[count] = l;
+            count += 1;
+        }
+        if count < 2 {
+            continue;
+        }
+        let members = &members[..count];
+        let t = min_translation(members);
+        let depth = t.norm();
+        let normal = t / depth;
+        let deepest = frame.plunge(&normal, 0.0).deepest;
+        let feature = members.iter().map(|l| l.feature).min().unwrap_or(0);
+        for i in (0..n).filter(|&i| group[i] == g) {
+            faces[i].0 = (i == g).then_some(Local {
+                depth,
+                normal,
+                point: deepest + normal * depth,
+                feature,
+            });
+        }
+    }
+}
+
+/// The shortest t with n_i·t ≥ d_i for every contact i (its normal n_i and
+/// depth d_i): the KKT point of the active set, tried for every set of one
+/// to three planes, that satisfies all constraints with multipliers ≥ 0.
+fn min_translation(planes: &[Local]) -> Vector3<f64> {
+    let k = planes.len();
+    let mut best: Option<Vector3<f64>> = None;
+    let feasible = |t: &Vector3<f64>| {
+        planes
+            .iter()
+            .all(|p| p.normal.dot(t) >= p.depth * (1.0 - 1e-9) - 1e-15)
+    };
+    let mut consider = |t: Vector3<f64>| {
+        if feasible(&t) && best.is_none_or(|b| t.norm_squared() < b.norm_squared()) {
+            best = Some(t);
+        }
+    };
+    for i in 0..k {
+        consider(planes[i].normal * planes[i].depth);
+        for j in i + 1..k {
+            let (a, b) = (&planes[i], &planes[j]);
+            let c = a.normal.dot(&b.normal);
+            let det = 1.0 - c * c;
+            if det > 1e-12 {
+                let la = (a.depth - c * b.depth) / det;
+                let lb = (b.depth - c * a.depth) / det;
+                if la >= 0.0 && lb >= 0.0 {
+                    consider(a.normal * la + b.normal * lb);
+                }
+            }
+            for l in j + 1..k {
+                let p = [a, b, &planes[l]];
+                let g = nalgebra::Matrix3::from_fn(|r, s| p[r].normal.dot(&p[s].normal));
+                let d = Vector3::new(p[0].depth, p[1].depth, p[2].depth);
+                if let Some(lambda) = g.try_inverse().map(|gi| gi * d) {
+                    if lambda.iter().all(|x| *x >= 0.0) {
+                        consider(
+                            p[0].normal * lambda.x
+                                + p[1].normal * lambda.y
+                                + p[2].normal * lambda.z,
+                        );
+                    }
+                }
+            }
+        }
+    }
+    // The deepest single plane always bounds the answer from below; with no
+    // feasible KKT point (nearly parallel planes) take the largest depth.
+    best.unwrap_or_else(|| {
+        let p = planes
+            .iter()
+            .max_by(|a, b| a.depth.total_cmp(&b.depth))
+            .expect("two or more planes");
+        p.normal * p.depth
+    })
 }
 
 /// Contact with one mesh edge of a convex crease (see the module doc).

@@ -32,6 +32,34 @@ pub enum MeshDataError {
         /// Zero-based triangle index.
         triangle: usize,
     },
+    /// A triangle repeats another's vertices (it would double the stiffness).
+    #[error("triangle {triangle} repeats triangle {first}")]
+    Duplicate {
+        /// Zero-based index of the repeat.
+        triangle: usize,
+        /// Zero-based index of the first.
+        first: usize,
+    },
+    /// An edge is shared by more than two triangles.
+    #[error(
+        "triangle {triangle}: edge {a}-{b} is shared by more than two triangles (non-manifold)"
+    )]
+    NonManifold {
+        /// Zero-based triangle index.
+        triangle: usize,
+        /// Zero-based vertex indices of the edge.
+        a: u32,
+        b: u32,
+    },
+    /// Two neighbours run along their shared edge the same way: one is
+    /// wound the other way round, its normal pointing to the other side.
+    #[error("triangle {triangle} is wound against its neighbour {other} (their normals point to opposite sides)")]
+    Winding {
+        /// Zero-based triangle index.
+        triangle: usize,
+        /// The neighbour it disagrees with.
+        other: usize,
+    },
 }
 
 /// A mesh file that could not be used; the message names the file.
