@@ -233,8 +233,9 @@ fn duplicated_flipped_and_non_manifold_triangles() {
 
 /// A linear characteristic has no table to end, so without
 /// `max_deflection` a ball could sink through the surface silently; its
-/// deepest allowed penetration is the ellipsoid's smallest semi-axis, and a
-/// run that gets there stops with the usual message.
+/// deepest allowed penetration is 90 % of where the plane would lose it
+/// (the ball's whole 0.2 m thickness), and a run that gets there stops
+/// with the usual message.
 #[test]
 fn linear_pad_without_bottoming_stops_at_the_ball_s_size() {
     let soft = GOOD
@@ -253,7 +254,7 @@ fn linear_pad_without_bottoming_stops_at_the_ball_s_size() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(
-        err.contains("deeper than its characteristic allows (0.1000 m)"),
+        err.contains("deeper than its characteristic allows (0.1800 m)"),
         "{err}"
     );
 }

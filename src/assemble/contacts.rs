@@ -75,11 +75,7 @@ pub fn build(
                     law.friction = mu;
                 }
                 if !law.max_deflection.is_finite() {
-                    // A linear characteristic has no table end: the ellipsoid
-                    // cannot sink deeper than its own smallest semi-axis.
-                    if let Shape::Ellipsoid { semi_axes, .. } = &s.list[ia].shape {
-                        law.max_deflection = semi_axes.min();
-                    }
+                    law.max_deflection = geometric_reach(&s.list[ia].shape, &s.list[ib].shape);
                 }
                 if let Some(first) = pairs.iter().find(|p: &&PairModel| p.a == ia && p.b == ib) {
                     return Err(ModelError::invalid(
@@ -107,6 +103,29 @@ pub fn build(
         pairs,
         groups,
     })
+}
+
+/// Share of the depth at which the geometry would lose a contact that a
+/// characteristic without a table end (a linear `stiffness`) may reach.
+const REACH_SHARE: f64 = 0.9;
+
+/// Deepest penetration a pair without a characteristic limit may reach
+/// before the run stops, m: [`REACH_SHARE`] of the depth at which the
+/// geometry would lose the contact and let the ellipsoid through silently —
+/// its whole thickness on a plane (a loaded plane contact holds until the
+/// ellipsoid has passed), its half-thickness on a mesh (the centre reaching
+/// the face), both half-thicknesses for two ellipsoids.
+fn geometric_reach(a: &Shape, b: &Shape) -> f64 {
+    let half = |s: &Shape| match s {
+        Shape::Ellipsoid { semi_axes, .. } => semi_axes.min(),
+        _ => 0.0,
+    };
+    REACH_SHARE
+        * match b {
+            Shape::Plane(_) => 2.0 * half(a),
+            Shape::Mesh { .. } => half(a),
+            Shape::Ellipsoid { .. } => half(a) + half(b),
+        }
 }
 
 /// Every `[[characteristic]]` as one side of a force law, by name.

@@ -12,3 +12,20 @@ pub mod pedestrian_results;
 pub mod plots;
 pub mod results;
 pub mod run;
+
+/// Largest integration step of a ready-made case, s: the output interval
+/// (10 kHz), which the step must divide.
+pub const MAX_TIME_STEP: f64 = 1e-4;
+
+/// Checks a ready-made case's integration step; the error is one line.
+pub fn check_time_step(dt: f64) -> Result<(), String> {
+    let per_sample = MAX_TIME_STEP / dt;
+    if !(dt.is_finite() && dt > 0.0 && dt <= MAX_TIME_STEP)
+        || (per_sample - per_sample.round()).abs() > 1e-9 * per_sample
+    {
+        return Err(format!(
+            "time_step {dt}: must be above 0, at most {MAX_TIME_STEP} s and divide the 1e-4 s output interval"
+        ));
+    }
+    Ok(())
+}

@@ -24,8 +24,15 @@ pub const DEFAULT_PULSE_DURATION_S: f64 = 0.10;
 pub const PULSE_DURATION_RANGE_S: (f64, f64) = (0.02, 0.5);
 /// Default simulated time, s (seed-paper-data.md §5: "simulate ≥ 0.2 s").
 pub const DEFAULT_DURATION_S: f64 = 0.2;
-/// Integration step, s.
-pub const TIME_STEP: f64 = 2e-5;
+/// Integration step, s: the largest at which every criterion of all twelve
+/// seat × belt cases at 30 km/h is within 1 % of the 2.5e-6 s answer
+/// (cases/studies/convergence_occupant.toml). The driver in a lap belt
+/// decides it: 0.03 % at 5e-6 s, 28 % (neck tension) at 1e-5 s; the other
+/// cases converge at 1e-5 to 5e-5 s.
+pub const TIME_STEP: f64 = 5e-6;
+/// What the case files say of their time step (the convergence study).
+pub const TIME_STEP_NOTE: &str =
+    "converged: every criterion within 1 % of 2.5e-6 s (cases/studies/convergence_occupant.toml)";
 /// A measured pulse may differ from `--speed` by this fraction of Δv.
 pub const SPEED_TOLERANCE: f64 = 0.05;
 /// A data file every occupant case includes, relative to the data root (the
@@ -216,6 +223,8 @@ pub struct OccupantCase {
     pub padding: Vec<Padding>,
     /// Simulated time, s.
     pub duration_s: f64,
+    /// Integration step, s ([`TIME_STEP`] unless a convergence study varies it).
+    pub time_step_s: f64,
 }
 
 impl OccupantCase {
@@ -230,11 +239,13 @@ impl OccupantCase {
             },
             padding: Vec::new(),
             duration_s: DEFAULT_DURATION_S,
+            time_step_s: TIME_STEP,
         }
     }
 
     /// Checks the numbers; the error is one line naming the argument.
     pub fn check(&self) -> Result<(), String> {
+        super::check_time_step(self.time_step_s)?;
         let s = self.speed_kmh;
         if !(s.is_finite() && s > 0.0 && s <= MAX_SPEED_KMH) {
             return Err(format!(
@@ -335,8 +346,8 @@ impl OccupantCase {
         let _ = writeln!(t, "include = [{}]\n", includes.join(", "));
         let _ = writeln!(
             t,
-            "[simulation]\nend_time = {:?}\ntime_step = {TIME_STEP:?}\n",
-            self.duration_s
+            "[simulation]\nend_time = {:?}\ntime_step = {:?}  # {TIME_STEP_NOTE}\n",
+            self.duration_s, self.time_step_s
         );
         match &self.pulse {
             CrashPulse::HalfSine { duration_s } => {

@@ -4,7 +4,7 @@
 //! belt forces, plus the head's forward excursion. Limits: FMVSS 208 and the
 //! Euro NCAP sliding scales (injury-criteria.md §§4–10, src/criteria).
 
-use super::results::{peak, rated, Row, Table};
+use super::results::{energy_balance, peak, rated, Row, Table};
 use crate::criteria::exceedance::{level_held_for, DurationMode};
 use crate::criteria::femur::{euro_ncap_corridor, femur, FMVSS208_FEMUR_LIMIT};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
@@ -257,6 +257,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         "mm",
         "head CG travel toward the front, vehicle frame",
     ));
+    rows.push(energy_balance(&t)?);
 
     Ok(Results {
         rows,

@@ -27,8 +27,14 @@ pub const STANDARD_OFFSET_M: f64 = 0.3;
 pub const DEFAULT_BRAKING_G: f64 = 0.2;
 /// Default simulated time, s.
 pub const DEFAULT_DURATION_S: f64 = 0.5;
-/// Integration step, s.
-pub const TIME_STEP: f64 = 2e-5;
+/// Integration step, s: the largest at which every criterion of the
+/// central and 0.3 m offset 30 km/h cases is within 1 % of the 2.5e-6 s
+/// answer (cases/studies/convergence_pedestrian.toml: worst 0.28 % and
+/// 0.61 % at 1e-5 s; 1.76 % central at 2e-5 s).
+pub const TIME_STEP: f64 = 1e-5;
+/// What the case files say of their time step (the convergence study).
+pub const TIME_STEP_NOTE: &str =
+    "converged: every criterion within 1 % of 2.5e-6 s (cases/studies/convergence_pedestrian.toml)";
 /// The run ends once the head has been clear of the vehicle this long, s.
 pub const HEAD_CLEAR_S: f64 = 0.02;
 /// Vehicle frame origin (below the rear axle) behind the pedestrian's
@@ -98,6 +104,8 @@ pub struct PedestrianCase {
     pub duration_s: f64,
     /// Surfaces given an `eps_padding` layer.
     pub padding: Vec<Padding>,
+    /// Integration step, s ([`TIME_STEP`] unless a convergence study varies it).
+    pub time_step_s: f64,
 }
 
 impl PedestrianCase {
@@ -110,11 +118,13 @@ impl PedestrianCase {
             braking_g: DEFAULT_BRAKING_G,
             duration_s: DEFAULT_DURATION_S,
             padding: Vec::new(),
+            time_step_s: TIME_STEP,
         }
     }
 
     /// Checks the numbers; the error is one line naming the argument.
     pub fn check(&self) -> Result<(), String> {
+        super::check_time_step(self.time_step_s)?;
         let s = self.speed_kmh;
         if !(s.is_finite() && s > 0.0 && s <= MAX_SPEED_KMH) {
             return Err(format!(
@@ -194,7 +204,11 @@ impl PedestrianCase {
             self.braking_g
         );
         let _ = writeln!(t, "include = [\"{common}\"]\n");
-        let _ = writeln!(t, "[simulation]\nend_time = {:?}\ntime_step = {TIME_STEP:?}  # converged: 1e-5 s gives the same peaks (HIC, knee, femur within 1 %)", self.duration_s);
+        let _ = writeln!(
+            t,
+            "[simulation]\nend_time = {:?}\ntime_step = {:?}  # {TIME_STEP_NOTE}",
+            self.duration_s, self.time_step_s
+        );
         let heads = HEAD_CONTACTS.map(|h| format!("\"{h}\"")).join(", ");
         let _ = writeln!(
             t,

@@ -4,7 +4,7 @@
 //! dummy-and-pedestrian-data.md §3.5, KERRIGAN-2003 and LLMS).
 
 use super::pedestrian::G;
-use super::results::{force, peak, rated, Row, Table};
+use super::results::{energy_balance, force, peak, rated, Row, Table};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
 use crate::criteria::rating::Band;
 use crate::criteria::tibia::{tibia_index, HYBRID3_50M};
@@ -185,6 +185,7 @@ pub fn evaluate(
             "Euro NCAP upper legform sum of forces, higher limit (injury-criteria.md §11.2)",
         ),
     ));
+    rows.push(energy_balance(&t)?);
     Ok(Results {
         rows,
         events,

@@ -103,6 +103,56 @@ pub fn rated(
     }
 }
 
+/// Largest energy balance error a run may have, as a fraction of the
+/// energy put in (initial kinetic energy plus external work).
+pub const ENERGY_BALANCE_LIMIT: f64 = 0.02;
+
+/// Name of the energy balance row.
+pub const ENERGY_BALANCE: &str = "energy balance error";
+
+/// The run's plausibility on energy: the largest |balance error| as a
+/// percentage of the energy put in, when it occurred and which contact
+/// carried the largest force then (the likeliest source). Rated against
+/// [`ENERGY_BALANCE_LIMIT`]; the rating names time and contact when exceeded.
+pub fn energy_balance(t: &Table) -> Result<Row, String> {
+    let error = t.signal("energy_balance_error")?;
+    let external = t.signal("energy_external_work")?;
+    let kinetic = t.signal("energy_kinetic")?;
+    let (mut worst, mut at) = (0.0_f64, 0);
+    for k in 0..error.values.len() {
+        let put_in = kinetic.values[0] + external.values[k].abs();
+        let share = error.values[k].abs() / put_in.max(f64::MIN_POSITIVE);
+        if share > worst {
+            (worst, at) = (share, k);
+        }
+    }
+    let strongest = t
+        .groups()
+        .into_iter()
+        .filter_map(|g| Some((t.signal(&format!("{g}_f")).ok()?.values[at], g)))
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .filter(|(f, _)| *f > 0.0);
+    let mut row = rated(
+        ENERGY_BALANCE.into(),
+        (100.0 * worst, error.time(at)),
+        "%",
+        (
+            100.0 * ENERGY_BALANCE_LIMIT,
+            "plausibility: integration error, % of the energy put in",
+        ),
+    );
+    if row.rating == "exceeded" {
+        row.rating = match strongest {
+            Some((f, g)) => format!(
+                "exceeded at t = {:.4} s, contact '{g}' carrying the largest force ({f:.0} N)",
+                error.time(at)
+            ),
+            None => format!("exceeded at t = {:.4} s", error.time(at)),
+        };
+    }
+    Ok(row)
+}
+
 /// Resultant force of a load cell (CFC 600), N.
 pub fn force(t: &Table, cell: &str) -> Result<Signal, String> {
     let c = |a: &str| t.filtered(&format!("{cell}_{a}"), Cfc::C600);

@@ -6,7 +6,7 @@ use super::data_root::data_root;
 use clap::Args as ClapArgs;
 use injury_sim::cases::occupant::{
     Belt, CrashPulse, OccupantCase, Seat, COMMON, DEFAULT_DURATION_S, DEFAULT_PULSE_DURATION_S,
-    PADDING_THICKNESS_M,
+    PADDING_THICKNESS_M, TIME_STEP,
 };
 use injury_sim::cases::occupant_report;
 use injury_sim::cases::padding::Padding;
@@ -61,6 +61,7 @@ pub fn execute(args: Args) -> Result<(), String> {
             .map(|p| Padding::parse(p, PADDING_THICKNESS_M))
             .collect::<Result<_, _>>()?,
         duration_s: args.duration,
+        time_step_s: TIME_STEP,
     };
     case.check()?;
     let root = data_root(COMMON)?;

@@ -5,7 +5,7 @@
 use super::data_root::data_root;
 use clap::Args as ClapArgs;
 use injury_sim::cases::padding::Padding;
-use injury_sim::cases::pedestrian::{PedestrianCase, Side, COMMON, PADDING_THICKNESS_M};
+use injury_sim::cases::pedestrian::{PedestrianCase, Side, COMMON, PADDING_THICKNESS_M, TIME_STEP};
 use injury_sim::cases::pedestrian_report;
 use injury_sim::report;
 use std::path::PathBuf;
@@ -54,6 +54,7 @@ pub fn execute(args: Args) -> Result<(), String> {
             .iter()
             .map(|p| Padding::parse(p, PADDING_THICKNESS_M))
             .collect::<Result<_, _>>()?,
+        time_step_s: TIME_STEP,
     };
     case.check()?;
     let common = data_root(COMMON)?.join(COMMON);

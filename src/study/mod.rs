@@ -7,6 +7,7 @@
 //! [`slurm::script`] writes a Slurm job array for a cluster.
 
 pub mod base;
+pub mod convergence;
 pub mod merge;
 mod occupant;
 mod pedestrian;
@@ -93,6 +94,7 @@ pub fn write_outputs(
 ) -> Result<Vec<String>, String> {
     let mut lines = plots::write(spec, plan, results, out)?;
     lines.extend(summary::write(spec, plan, results, out)?);
+    lines.extend(convergence::write(spec, plan, results, out)?);
     Ok(lines)
 }
 

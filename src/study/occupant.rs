@@ -42,6 +42,11 @@ const FACTORS: &[FactorDef] = &[
         unit: "s",
         words: &[],
     },
+    FactorDef {
+        name: "time_step",
+        unit: "s",
+        words: &[],
+    },
 ];
 
 impl Occupant {
@@ -57,6 +62,7 @@ impl Occupant {
             },
             padding: point.padding.clone(),
             duration_s: point.number("duration", occ::DEFAULT_DURATION_S),
+            time_step_s: point.number("time_step", occ::TIME_STEP),
         })
     }
 }

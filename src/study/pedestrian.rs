@@ -36,6 +36,11 @@ const FACTORS: &[FactorDef] = &[
         unit: "s",
         words: &[],
     },
+    FactorDef {
+        name: "time_step",
+        unit: "s",
+        words: &[],
+    },
 ];
 
 impl Pedestrian {
@@ -52,6 +57,7 @@ impl Pedestrian {
             braking_g: point.number("braking", ped::DEFAULT_BRAKING_G),
             duration_s: point.number("duration", ped::DEFAULT_DURATION_S),
             padding: point.padding.clone(),
+            time_step_s: point.number("time_step", ped::TIME_STEP),
         }
     }
 }

@@ -32,8 +32,9 @@ pub fn run_dir(out: &Path, index: usize, plan_len: usize) -> std::path::PathBuf 
 }
 
 /// Runs one planned run; the outcome does not depend on the thread or on
-/// the other runs (each has its own system and state).
-fn one(spec: &Spec, run: &Run, plan_len: usize, ex: &Execution) -> Outcome {
+/// the other runs (each has its own system and state). Also returns the
+/// limits of its criteria columns.
+fn one(spec: &Spec, run: &Run, plan_len: usize, ex: &Execution) -> (Outcome, Vec<(String, f64)>) {
     let dir = run_dir(ex.out, run.index, plan_len);
     let point = spec.point(&run.values);
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -43,18 +44,30 @@ fn one(spec: &Spec, run: &Run, plan_len: usize, ex: &Execution) -> Outcome {
     // are the same whichever --out or shard the run was in.
     let prefix = format!("{}{}", ex.out.display(), std::path::MAIN_SEPARATOR);
     match result {
-        Ok(Ok(rows)) => Outcome::Done(
-            rows.into_iter()
-                .map(|r| match r.unit {
-                    "" => (r.criterion, r.value),
-                    u => (format!("{} ({u})", r.criterion), r.value),
-                })
-                .collect(),
-        ),
-        Ok(Err(why)) => Outcome::Failed(why.replace(&prefix, "").replace('\n', " ")),
-        Err(_) => {
-            Outcome::Failed("the run panicked (a bug: please report it with the study file)".into())
+        Ok(Ok(rows)) => {
+            let column = |r: &crate::cases::results::Row| match r.unit {
+                "" => r.criterion.clone(),
+                u => format!("{} ({u})", r.criterion),
+            };
+            let limits = rows
+                .iter()
+                .filter_map(|r| r.limit.map(|(l, _)| (column(r), l)))
+                .collect();
+            (
+                Outcome::Done(rows.iter().map(|r| (column(r), r.value)).collect()),
+                limits,
+            )
         }
+        Ok(Err(why)) => (
+            Outcome::Failed(why.replace(&prefix, "").replace('\n', " ")),
+            Vec::new(),
+        ),
+        Err(_) => (
+            Outcome::Failed(
+                "the run panicked (a bug: please report it with the study file)".into(),
+            ),
+            Vec::new(),
+        ),
     }
 }
 
@@ -69,7 +82,7 @@ pub fn execute(
     mut done: impl FnMut(&Record, &Results),
 ) -> Result<(), String> {
     let next = AtomicUsize::new(0);
-    let (tx, rx) = mpsc::channel::<(Record, f64)>();
+    let (tx, rx) = mpsc::channel::<(Record, f64, Vec<(String, f64)>)>();
     std::thread::scope(|s| {
         for _ in 0..ex.jobs.clamp(1, todo.len().max(1)) {
             let (tx, next) = (tx.clone(), &next);
@@ -80,19 +93,23 @@ pub fn execute(
                 }
                 let run = &plan[todo[k]];
                 let start = Instant::now();
-                let outcome = one(spec, run, plan.len(), ex);
+                let (outcome, limits) = one(spec, run, plan.len(), ex);
                 let record = Record {
                     index: run.index,
                     outcome,
                 };
-                if tx.send((record, start.elapsed().as_secs_f64())).is_err() {
+                if tx
+                    .send((record, start.elapsed().as_secs_f64(), limits))
+                    .is_err()
+                {
                     break;
                 }
             });
         }
         drop(tx);
-        for (record, wall) in rx {
+        for (record, wall, limits) in rx {
             results.wall_s.insert(record.index, wall);
+            results.limits.extend(limits);
             results.records.insert(record.index, record.clone());
             if let Err(e) = table::write(ex.out, spec, plan, results) {
                 ex.stop.store(true, Ordering::SeqCst);

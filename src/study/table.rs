@@ -30,6 +30,9 @@ pub struct Record {
 pub struct Results {
     pub records: BTreeMap<usize, Record>,
     pub wall_s: BTreeMap<usize, f64>,
+    /// The limit of each criterion column that has one, as the runs of this
+    /// session reported it (not in study.csv).
+    pub limits: BTreeMap<String, f64>,
 }
 
 impl Results {

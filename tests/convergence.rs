@@ -1,0 +1,63 @@
+//! The time step each shipped case uses keeps every criterion within 1 % of
+//! the 2.5e-6 s answer (of the value, or of the limit for a value below
+//! it): the pedestrian at 30 km/h, central and 0.3 m off centre, and the
+//! occupant case that decides the occupant step, the driver in a lap belt
+//! (the other eleven seat × belt cases converge at 1e-5 s or coarser:
+//! cases/studies/convergence_occupant.toml). Also: a step that is too
+//! coarse for that case is reported as not converged.
+
+use injury_sim::cases::{occupant, pedestrian};
+use injury_sim::study::{self, convergence, Spec, BASES};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+fn converged(text: &str) -> Vec<convergence::Group> {
+    let spec = Spec::parse(Path::new("convergence.toml"), text, BASES).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let options = study::Options {
+        jobs: 2,
+        reports: false,
+        resume: false,
+        shard: None,
+        out: dir.path().into(),
+        root: PathBuf::from(env!("CARGO_MANIFEST_DIR")),
+    };
+    let done =
+        study::run_study(&spec, &options, &AtomicBool::new(false), |_| {}, |_, _| {}).unwrap();
+    assert_eq!(done.results.failed(), 0);
+    assert!(dir.path().join("convergence.csv").is_file());
+    convergence::compare(&spec, &done.plan, &done.results).0
+}
+
+#[test]
+fn pedestrian_time_step_is_converged() {
+    let dt = pedestrian::TIME_STEP;
+    let groups = converged(&format!(
+        "base = \"pedestrian\"\n[factors]\nspeed = 30\noffset = [0.0, 0.3]\ntime_step = [2.5e-6, {dt:e}]\n"
+    ));
+    assert_eq!(groups.len(), 2);
+    for g in &groups {
+        let (step, worst, criterion) = &g.steps[1];
+        assert_eq!(*step, dt);
+        assert!(
+            *worst <= convergence::TOLERANCE,
+            "{}: {criterion} off by {:.2} % at {dt} s",
+            g.case,
+            100.0 * worst
+        );
+        assert_eq!(g.converged, Some(dt), "{}", g.case);
+    }
+}
+
+#[test]
+fn occupant_time_step_is_converged_and_twice_it_is_not() {
+    let dt = occupant::TIME_STEP;
+    let groups = converged(&format!(
+        "base = \"occupant\"\n[factors]\nseat = \"driver\"\nbelt = \"lap\"\ntime_step = [2.5e-6, {dt:e}, {:e}]\n",
+        2.0 * dt
+    ));
+    let g = &groups[0];
+    assert_eq!(g.converged, Some(dt), "{:?}", g.steps);
+    let (_, coarse, _) = &g.steps[2];
+    assert!(*coarse > convergence::TOLERANCE, "{:?}", g.steps);
+}
