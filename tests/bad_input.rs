@@ -310,3 +310,38 @@ fn diverging_run_reports_time_and_body_and_keeps_channels() {
     let csv = std::fs::read_to_string(dir.path().join("out/channels.csv")).unwrap();
     assert!(csv.lines().count() > 10, "channels kept");
 }
+
+/// A run whose energy balance error exceeds 2 % of the energy put in (a
+/// stiff contact at a coarse step: ω·dt = 1) finishes, but says so on the
+/// terminal, naming the time and the contact.
+#[test]
+fn energy_balance_warning_names_time_and_contact() {
+    let stiff =
+        GOOD.replace(
+            "loading = [[0.0, 0.0], [0.01, 1000.0], [0.02, 3000.0]]",
+            "stiffness = 1e8",
+        )
+        .replace("end_time = 0.05", "end_time = 0.05\ntime_step = 1e-4")
+        .replace(
+            "child = \"ball\"",
+            "child = \"ball\"\nvelocity = [0.0, 0.0, -2.0]",
+        )
+        .replace(
+            "[[contact]]\na = [\"ball\"]",
+            "[[contact]]\nname = \"floor\"\na = [\"ball\"]",
+        ) + "[[sensor]]\nname = \"floor\"\nkind = \"contact_force\"\ncontact = \"floor\"\n";
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("case.toml"), stiff).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+        .args(["run", "case.toml", "--out", "out"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("warning: energy balance error"), "{err}");
+    assert!(
+        err.contains("exceeded at t = ") && err.contains("contact 'floor'"),
+        "{err}"
+    );
+}

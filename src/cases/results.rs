@@ -104,7 +104,7 @@ pub fn rated(
 }
 
 /// Largest energy balance error a run may have, as a fraction of the
-/// energy put in (initial kinetic energy plus external work).
+/// energy put in (initial kinetic energy plus the largest external work).
 pub const ENERGY_BALANCE_LIMIT: f64 = 0.02;
 
 /// Name of the energy balance row.
@@ -118,9 +118,9 @@ pub fn energy_balance(t: &Table) -> Result<Row, String> {
     let error = t.signal("energy_balance_error")?;
     let external = t.signal("energy_external_work")?;
     let kinetic = t.signal("energy_kinetic")?;
+    let put_in = kinetic.values[0] + external.values.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
     let (mut worst, mut at) = (0.0_f64, 0);
     for k in 0..error.values.len() {
-        let put_in = kinetic.values[0] + external.values[k].abs();
         let share = error.values[k].abs() / put_in.max(f64::MIN_POSITIVE);
         if share > worst {
             (worst, at) = (share, k);

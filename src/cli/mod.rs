@@ -3,6 +3,7 @@
 pub mod certify;
 pub mod criteria;
 mod data_root;
+mod energy_warning;
 pub mod occupant;
 pub mod pedestrian;
 pub mod run;

@@ -70,6 +70,7 @@ pub fn execute(args: Args) -> Result<(), String> {
         .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));
     let done = occupant_report::run_and_report(&case, &root, &out)?;
     print!("{}\n{}", case.name(), report::format_table(&done.rows));
+    super::energy_warning::from_rows(&done.results.rows);
     if !case.padding.is_empty() {
         let effect = occupant_report::padding_effect(&case, &done, &root, &out)?;
         print!(

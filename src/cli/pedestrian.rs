@@ -63,6 +63,7 @@ pub fn execute(args: Args) -> Result<(), String> {
         .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));
     let done = pedestrian_report::run_and_report(&case, &common, &out)?;
     let (rows, results) = (&done.rows, &done.results);
+    super::energy_warning::from_rows(&results.rows);
     print!(
         "{}\n{}",
         case.name(),

@@ -37,6 +37,7 @@ pub fn execute(args: Args) -> Result<(), String> {
     };
     report::write_channels(&path, channels)
         .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    super::energy_warning::from_channels(channels);
     println!(
         "wrote {} ({} samples, {} channels)",
         path.display(),

@@ -1,0 +1,26 @@
+//! The terminal line for a run whose energy balance error exceeds its limit
+//! (the same row rates it in the report's summary).
+
+use injury_sim::cases::results::{energy_balance, Row, Table, ENERGY_BALANCE};
+use injury_sim::simulate::Channels;
+
+/// Prints a warning to stderr when the energy balance row is exceeded.
+pub fn from_rows(rows: &[Row]) {
+    if let Some(r) = rows.iter().find(|r| r.criterion == ENERGY_BALANCE) {
+        if r.rating.starts_with("exceeded") {
+            eprintln!(
+                "warning: energy balance error {:.2} % of the energy put in (limit {:.0} %), {}: the results may not be physical",
+                r.value,
+                r.limit.map_or(0.0, |l| l.0),
+                r.rating
+            );
+        }
+    }
+}
+
+/// The same for the channels of a plain run.
+pub fn from_channels(channels: &Channels) {
+    if let Ok(row) = energy_balance(&Table(channels)) {
+        from_rows(&[row]);
+    }
+}
