@@ -2,7 +2,7 @@
 """Force-deflection rows of the interior foams in interior.toml, and the
 static cushion sag that places the seated Hybrid III (cases/common/seat_*.toml).
 
-Column model of padding-and-restraints.md ("PR") §2 [D]: a rigid ellipsoid
+Column model of the column model after Gibson & Ashby 1997 [D]: a rigid ellipsoid
 pressed a depth d into a foam layer of thickness t on a rigid backing carries
 F(d) = sigma(d / (2 t)) * A(d): the stress at the mean strain of the crushed
 cap (mean crush depth d/2) times the cap's section area. Run it to print the
@@ -28,7 +28,7 @@ def ellipsoid_cap_area(a, b, c, d):
 
 
 def sphere_cap_area(r, d):
-    """PR §2: patch area of a sphere of radius r at depth d."""
+    """column model after Gibson & Ashby 1997: patch area of a sphere of radius r at depth d."""
     return math.pi * (2.0 * r * d - d * d)
 
 
@@ -37,23 +37,23 @@ def column_rows(sigma, area, t, depths):
 
 
 # Seat-cushion foam of the open sled model: 17 ... 95 kPa at 10 ... 70 %
-# volumetric strain, 1.1 MPa at 75 % [V] OR-SLED (PR §1.1).
+# volumetric strain, 1.1 MPa at 75 % [V] OR-SLED (foam crush data (ASTM D6817 / EN 13163; seat foam: OpenRadioss Hybrid III models)).
 SEAT_FOAM = [(0.0, 0.0), (0.1, 17e3), (0.2, 30e3), (0.3, 44e3), (0.4, 59e3),
              (0.5, 70e3), (0.6, 82e3), (0.7, 95e3), (0.75, 1.1e6)]
 CUSHION_T = 0.08  # cushion thickness, m [E]: thin seats of this class (60-100 mm)
 BUTTOCKS = (0.12, 0.186, 0.10)  # HIII buttocks ellipsoid (dummies/hybrid3_50m/torso.toml)
 
-# Knee padding: EPP 45 kg/m³, ≈ 0.3 MPa at 25 % strain [R] (PR §1.1); shape of
-# the generic bead-foam curve of PR §2.1 (sigma/sigma10 against strain), so
+# Knee padding: EPP 45 kg/m³, ≈ 0.3 MPa at 25 % strain [R] (foam crush data (ASTM D6817 / EN 13163; seat foam: OpenRadioss Hybrid III models)); shape of
+# the generic bead-foam curve of column model after Gibson & Ashby 1997 (sigma/sigma10 against strain), so
 # sigma10 = 0.3 MPa / 1.12 (the shape at 25 %) [D].
 BEAD_SHAPE = [(0.0, 0.0), (0.02, 0.75), (0.05, 0.92), (0.1, 1.0), (0.2, 1.08), (0.3, 1.16),
               (0.4, 1.27), (0.5, 1.42), (0.6, 1.68), (0.65, 1.95), (0.7, 2.4), (0.75, 3.3),
               (0.8, 5.0)]
 EPP_SIGMA10 = 0.3e6 / interp(BEAD_SHAPE, 0.25)
 EPP = [(e, s * EPP_SIGMA10) for e, s in BEAD_SHAPE]
-PAD_T = 0.05  # knee pad thickness, m: PR §3 knee bolster 50-100 mm of crush (the low end)
+PAD_T = 0.05  # knee pad thickness, m: headform tests on vehicle fronts (Mizuno, Yonezawa & Kajzer 2001; Kahane & Tarbet 2006) knee bolster 50-100 mm of crush (the low end)
 # HIII knee ellipsoid (0.06, 0.06, 0.05) m, pole along the femur
-# (dummies/hybrid3_50m/legs.toml): pole radius of curvature 0.06²/0.05 (PR §2);
+# (dummies/hybrid3_50m/legs.toml): pole radius of curvature 0.06²/0.05 (column model after Gibson & Ashby 1997);
 # a sphere cap of that radius, since the thigh behind the 0.05 m deep knee
 # ellipsoid keeps the patch growing.
 KNEE_R = 0.06 ** 2 / 0.05

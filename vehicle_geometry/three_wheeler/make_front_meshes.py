@@ -13,9 +13,9 @@ parameter:
 (--dx / --dz shift the whole shield fore-aft / up; the windshield, frame and
 roof rail are primitives in front.toml and move with `[override.surface.*]`.)
 
-Frame V (three-wheeler-geometry.md §0): origin on the ground below the rear
+Frame V : origin on the ground below the rear
 axle, x forward, y left, z up, metres. Every dimension below is from
-../../../shared/reference/three-wheeler-geometry.md §3.2; all are [E] estimates
+photographs of the Bajaj RE class; all are [E] estimates
 there (no maker's drawing was found), ± 0.05-0.10 m.
 
 Shape. In plan the shield is a half-ellipse about the windshield base line

@@ -9,7 +9,7 @@ case takes one belt file). Run it again after changing a number:
 
     python3 make_belts.py
 
-THE VEHICLE HAS NO BELT ANCHORAGES TODAY (seed-paper-data.md §5: a lap and
+THE VEHICLE HAS NO BELT ANCHORAGES TODAY (Mukherjee, Mohan & Gawade 2007: a lap and
 shoulder belt "needs anchorage structure the vehicle lacks"). The anchor
 points below are where a retrofit would put them [E]:
 - lap anchors on the seat frames: the driver's on the side rails of his seat
@@ -22,7 +22,7 @@ points below are where a retrofit would put them [E]:
   post and the cross tube would stand in the passengers' and the driver's
   head paths and need padding of their own.
 
-Geometry rules (padding-and-restraints.md "PR" §5.3):
+Geometry rules (UN R14 anchorage geometry):
 - lap angle: the side-view line from the seating reference point (the
   H-point; the seats do not adjust) to each lap anchor at LAP_ANGLE to the
   horizontal: FMVSS 210 30-75° [V], UN R14 benches/rear 20-80° [V], front
@@ -35,7 +35,7 @@ Geometry rules (padding-and-restraints.md "PR" §5.3):
 - upper anchor UPPER_RISE above the H-point, >= the 450 mm of UN R14 point C
   [V]; UPPER_SIDE outboard of the median plane (R14 S >= 140 mm [V]); behind
   the back line. R14's FK-plane and J826-template checks (figures not read,
-  PR §5.3) were not made.
+  UN R14 anchorage geometry) were not made.
 
 Dummy points (Hybrid III, dummies/hybrid3_50m/torso.toml; body frames are
 parallel to frame V in the seated posture):
@@ -62,7 +62,7 @@ PELVIS = (0.054, 0.15, 0.02)
 SHOULDER = (0.093, 0.10, 0.234)
 STERNUM = (0.02, 0.035, 0.0)
 
-# Seats: H-point in frame V (TWG §4.1-4.2, cases/common/seat_*.toml), lap
+# Seats: H-point in frame V (estimate from photographs, Bajaj RE class-4.2, cases/common/seat_*.toml), lap
 # half-span, D-ring x (driver: a post in the partition, x 0.84, behind his
 # back line 0.863; bench: cross tube at x 0.05, behind the backrest face
 # 0.113) [E], and the outboard
@@ -78,8 +78,8 @@ SEATS = {
 RETRACTOR = ("retractor = { end = \"last\", spring = 5.0, lock_acceleration = 4.41, film_spool = 0.02 }\n"
              "# Emergency-locking retractor at the D-ring end (the webbing from the D-ring\n"
              "# down to the reel is left out [E]): rewind spring 5 N [E]; vehicle-sensitive\n"
-             "# lock at 0.45 g = 4.41 m/s² (UN R16, PR §5.1 [R]); 20 mm film spool after\n"
-             "# locking (PR §5.2: 10-40 mm [R]); no load limiter, no pretensioner (a\n"
+             "# lock at 0.45 g = 4.41 m/s² (UN R16, FMVSS 209 / FMVSS 210 / UN R16 [R]); 20 mm film spool after\n"
+             "# locking (webbing data (OpenRadioss Hybrid III models; FMVSS 209): 10-40 mm [R]); no load limiter, no pretensioner (a\n"
              "# retrofit basic belt).\n")
 
 
@@ -129,7 +129,7 @@ def lap(seat):
 [[belt]]
 name = "{name}"
 characteristic = "webbing"
-friction = 0.2                 # dummy - belt (PR §3.2 [V] OR-SLED)
+friction = 0.2                 # dummy - belt (friction of public human-model decks (OpenRadioss Hybrid III models) [V] OR-SLED)
 slack = 0.0
 points = [
   {{ on = "world", point = {fmt(out)} }},     # outboard anchor, seat frame (frame V)
@@ -156,7 +156,7 @@ def lap_shoulder(seat):
 [[belt]]
 name = "{name}"
 characteristic = "webbing"
-friction = 0.2                 # dummy - belt and slip ring (PR §3.2 [V] OR-SLED)
+friction = 0.2                 # dummy - belt and slip ring (friction of public human-model decks (OpenRadioss Hybrid III models) [V] OR-SLED)
 slack = 0.0
 # One continuous webbing: lap part, through the buckle tongue (it slides),
 # then the diagonal up to the D-ring and the retractor.
@@ -178,16 +178,16 @@ belt = "{name}"
 
 
 WEBBING = """# Seat-belt webbing for the three-wheeler retrofit belts (make_belts.py).
-# PR = padding-and-restraints.md.
+# Sources by the names of docs/references.md.
 #
 # Loading [D]: the open sled model's webbing shape, F/F(12 %) = 0.15, 0.43,
-# 0.62, 0.75, 0.87, 1.0 at 2, 4, 6, 8, 10, 12 % strain (PR §5.2 [V] OR-SLED),
+# 0.62, 0.75, 0.87, 1.0 at 2, 4, 6, 8, 10, 12 % strain (webbing data (OpenRadioss Hybrid III models; FMVSS 209) [V] OR-SLED),
 # scaled so that 10 kN falls at 7 % strain, the middle of modern webbing's
-# 6-8 % at 10 kN (PR §5.2 [R]): F(12 %) = 10 kN / 0.685 = 14.60 kN, secant
-# 143 kN per unit strain at 7 % (PR: EA 125-170 kN). Beyond 12 % at the last
-# slope to 26.9 kN at 25 %, ≈ the 26.7 kN Type 1 breaking strength (PR §5.1
+# 6-8 % at 10 kN (webbing data (OpenRadioss Hybrid III models; FMVSS 209) [R]): F(12 %) = 10 kN / 0.685 = 14.60 kN, secant
+# 143 kN per unit strain at 7 % (webbing data: EA 125-170 kN). Beyond 12 % at the last
+# slope to 26.9 kN at 25 %, ≈ the 26.7 kN Type 1 breaking strength (FMVSS 209 / FMVSS 210 / UN R16
 # [V] FMVSS-209). Unloading [D]: from 12 % the force reaches zero at 6 % and
-# 66 % of the loading energy is lost (PR §5.2 [V] OR-SLED / [D]): the curve
+# 66 % of the loading energy is lost (webbing data (OpenRadioss Hybrid III models; FMVSS 209) [V] OR-SLED / [D]): the curve
 # F(12 %)·((ε - 0.06)/0.06)^1.65 (returns 0.34 of the 969 J/m loading work).
 # Rows are [strain (-), force (N)].
 
