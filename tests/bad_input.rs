@@ -72,6 +72,19 @@ fn fails(dir: &Path, toml: &str) -> String {
     err
 }
 
+/// Runs `injury-sim run` on `toml` in a fresh folder; its output and stderr.
+fn run_text(toml: &str) -> (std::process::Output, String) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("case.toml"), toml).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+        .args(["run", "case.toml", "--out", "out"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    (out, err)
+}
+
 fn check(toml: &str, needles: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let err = fails(dir.path(), toml);
@@ -244,14 +257,7 @@ fn linear_pad_without_bottoming_stops_at_the_ball_s_size() {
             "stiffness = 10.0",
         )
         .replace("end_time = 0.05", "end_time = 1.0");
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("case.toml"), soft).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
-        .args(["run", "case.toml", "--out", "out"])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
+    let (out, err) = run_text(&soft);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(
         err.contains("deeper than its characteristic allows (0.1800 m)"),
@@ -330,14 +336,7 @@ fn energy_balance_warning_names_time_and_contact() {
             "[[contact]]\na = [\"ball\"]",
             "[[contact]]\nname = \"floor\"\na = [\"ball\"]",
         ) + "[[sensor]]\nname = \"floor\"\nkind = \"contact_force\"\ncontact = \"floor\"\n";
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("case.toml"), stiff).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
-        .args(["run", "case.toml", "--out", "out"])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
+    let (out, err) = run_text(&stiff);
     assert!(out.status.success(), "{err}");
     assert!(err.contains("warning: energy balance error"), "{err}");
     assert!(
