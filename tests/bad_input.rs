@@ -317,7 +317,7 @@ fn diverging_run_reports_time_and_body_and_keeps_channels() {
     assert!(csv.lines().count() > 10, "channels kept");
 }
 
-/// A run whose energy balance error exceeds 2 % of the energy put in (a
+/// A run whose energy balance error exceeds 2 % of the energy in play (a
 /// stiff contact at a coarse step: ω·dt = 1) finishes, but says so on the
 /// terminal, naming the time and the contact.
 #[test]

@@ -104,21 +104,23 @@ pub fn rated(
 }
 
 /// Largest energy balance error a run may have, as a fraction of the
-/// energy put in (initial kinetic energy plus the largest external work).
+/// energy in play (the largest kinetic energy plus the largest external
+/// work: a vehicle's push, a crash pulse, or a fall under gravity).
 pub const ENERGY_BALANCE_LIMIT: f64 = 0.02;
 
 /// Name of the energy balance row.
 pub const ENERGY_BALANCE: &str = "energy balance error";
 
 /// The run's plausibility on energy: the largest |balance error| as a
-/// percentage of the energy put in, when it occurred and which contact
+/// percentage of the energy in play, when it occurred and which contact
 /// carried the largest force then (the likeliest source). Rated against
 /// [`ENERGY_BALANCE_LIMIT`]; the rating names time and contact when exceeded.
 pub fn energy_balance(t: &Table) -> Result<Row, String> {
     let error = t.signal("energy_balance_error")?;
     let external = t.signal("energy_external_work")?;
     let kinetic = t.signal("energy_kinetic")?;
-    let put_in = kinetic.values[0] + external.values.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+    let largest = |s: &Signal| s.values.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+    let put_in = largest(&kinetic) + largest(&external);
     let (mut worst, mut at) = (0.0_f64, 0);
     for k in 0..error.values.len() {
         let share = error.values[k].abs() / put_in.max(f64::MIN_POSITIVE);
@@ -138,7 +140,7 @@ pub fn energy_balance(t: &Table) -> Result<Row, String> {
         "%",
         (
             100.0 * ENERGY_BALANCE_LIMIT,
-            "plausibility: integration error, % of the energy put in",
+            "plausibility: integration error, % of the energy in play",
         ),
     );
     if row.rating == "exceeded" {

@@ -9,7 +9,7 @@ pub fn from_rows(rows: &[Row]) {
     if let Some(r) = rows.iter().find(|r| r.criterion == ENERGY_BALANCE) {
         if r.rating.starts_with("exceeded") {
             eprintln!(
-                "warning: energy balance error {:.2} % of the energy put in (limit {:.0} %), {}: the results may not be physical",
+                "warning: energy balance error {:.2} % of the energy in play (limit {:.0} %), {}: the results may not be physical",
                 r.value,
                 r.limit.map_or(0.0, |l| l.0),
                 r.rating

@@ -37,7 +37,9 @@ pub fn execute(args: Args) -> Result<(), String> {
     };
     report::write_channels(&path, channels)
         .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
-    super::energy_warning::from_channels(channels);
+    if result.is_ok() {
+        super::energy_warning::from_channels(channels);
+    }
     println!(
         "wrote {} ({} samples, {} channels)",
         path.display(),
