@@ -2,9 +2,25 @@
 
 mod cli;
 
+/// Rust ignores SIGPIPE, so printing into a closed pipe (`injury-sim … |
+/// head`) panics; restoring the default action ends the process quietly
+/// with the conventional SIGPIPE status, as other command-line tools do.
+#[cfg(unix)]
+fn restore_broken_pipe_default() {
+    // SAFETY: called first thing in main, before any thread exists; setting
+    // a signal's disposition to its default has no other effect.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn restore_broken_pipe_default() {}
+
 use clap::Parser;
 
 fn main() -> std::process::ExitCode {
+    restore_broken_pipe_default();
     let args = cli::Cli::parse();
     match cli::execute(args) {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -344,3 +344,111 @@ fn energy_balance_warning_names_time_and_contact() {
         "{err}"
     );
 }
+
+/// Run sizes that would exhaust memory or never end, and bodies too heavy
+/// to be meant: one-line errors before the run.
+#[test]
+fn run_size_and_mass_bounds() {
+    check(
+        &GOOD.replace("end_time = 0.05", "end_time = 0.05\ntime_step = 1e-300"),
+        &["simulation.time_step", "1e-300", "steps"],
+    );
+    check(
+        &GOOD.replace("end_time = 0.05", "end_time = 1e12"),
+        &["simulation.time_step", "steps"],
+    );
+    check(
+        &GOOD.replace("end_time = 0.05", "end_time = 1000.0\noutput_rate = 100000"),
+        &["simulation.output_rate", "output samples"],
+    );
+    check(
+        &GOOD.replace("mass = 1.0", "mass = 1e300"),
+        &["body 'ball' mass", "1e300"],
+    );
+}
+
+/// A mesh scaled until its triangles' size overflows is refused, not left
+/// to make NaN normals.
+#[test]
+fn mesh_scaled_past_finite() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("m.obj"), square_obj("")).unwrap();
+    let mesh = GOOD.replace(
+        "shape = \"plane\"\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]",
+        "shape = \"mesh\"\nfile = \"m.obj\"\nscale = 1e308",
+    );
+    let err = fails(dir.path(), &mesh);
+    assert!(err.contains("m.obj") && err.contains("not finite"), "{err}");
+}
+
+/// Only one file of a case may set [simulation]: a second one names both.
+#[test]
+fn second_simulation_table() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("base.toml"), GOOD).unwrap();
+    let err = fails(
+        dir.path(),
+        "include = [\"base.toml\"]\n[simulation]\nend_time = 0.1\n",
+    );
+    assert!(
+        err.contains("base.toml") && err.contains("only one file"),
+        "{err}"
+    );
+}
+
+/// `study --jobs 0` and `certify --root` on a folder without the tests.
+#[test]
+fn jobs_zero_and_missing_certification_root() {
+    let err = error_of_command(
+        "study",
+        &["cases/studies/pedestrian_head_padding.toml", "--jobs", "0"],
+    );
+    assert!(err.contains("--jobs 0"), "{err}");
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path().to_string_lossy().to_string();
+    let err = error_of_command("certify", &["--root", &root]);
+    assert!(err.contains("no cases/certification folder"), "{err}");
+}
+
+fn error_of_command(command: &str, args: &[&str]) -> String {
+    let o = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+        .arg(command)
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{command} {args:?}");
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Output into a pipe whose reader has gone (`| head`) ends the process
+/// quietly (by SIGPIPE, as other tools), never with a panic.
+#[cfg(unix)]
+#[test]
+fn closed_pipe_is_not_a_panic() {
+    use std::os::unix::process::ExitStatusExt;
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+        .args([
+            "criteria",
+            "tests/data/ncap/toyota_corolla.csv",
+            "--head-accel",
+            "head_ax_g,head_ay_g,head_az_g",
+            "--format",
+            "csv",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        out.status.success() || out.status.signal() == Some(13),
+        "{:?}: {err}",
+        out.status
+    );
+}

@@ -30,6 +30,13 @@ pub fn execute(args: Args) -> Result<(), String> {
             .map(|n| Test::from_name(n).ok_or_else(|| format!("unknown test '{n}'")))
             .collect::<Result<_, _>>()?
     };
+    let cases = args.root.join("cases").join("certification");
+    if !cases.is_dir() {
+        return Err(format!(
+            "--root {}: no cases/certification folder there (give the repository root)",
+            args.root.display()
+        ));
+    }
     let out = args
         .out
         .unwrap_or_else(|| Path::new("reports").join("certification"));

@@ -57,6 +57,9 @@ static STOP: AtomicBool = AtomicBool::new(false);
 
 /// Runs the command.
 pub fn execute(args: Args) -> Result<(), String> {
+    if args.jobs == Some(0) {
+        return Err("--jobs 0: give at least 1 run at once".into());
+    }
     if let Some(Merge::Merge { dirs, out }) = args.merge {
         return merge(&dirs, out);
     }

@@ -35,10 +35,10 @@ fn load_file(path: &Path, depth: usize) -> Result<CaseFile, ModelError> {
     let mut merged = CaseFile::default();
     for inc in std::mem::take(&mut own.include) {
         let included = load_file(&dir.join(&inc), depth + 1)?;
-        merge(&mut merged, included);
+        merge(&mut merged, included)?;
     }
     let overrides = std::mem::take(&mut own.overrides);
-    merge(&mut merged, own);
+    merge(&mut merged, own)?;
     apply_overrides(&mut merged, &overrides, path)?;
     Ok(merged)
 }
@@ -76,10 +76,19 @@ fn tag_file(case: &mut CaseFile, path: &Path) {
     case.belts.iter_mut().for_each(|x| x.file = f());
 }
 
-/// Appends `later`'s elements; its run control and pulse win over earlier ones.
-fn merge(into: &mut CaseFile, later: CaseFile) {
-    if later.simulation.is_some() {
-        into.simulation = later.simulation;
+/// Appends `later`'s elements; its pulse wins over an earlier one. Only one
+/// file of a case may set the run control (`[simulation]`).
+fn merge(into: &mut CaseFile, later: CaseFile) -> Result<(), ModelError> {
+    if let Some(s) = later.simulation {
+        if let Some(first) = &into.simulation {
+            return Err(ModelError::invalid(
+                &s.file,
+                "simulation",
+                first.file.display().to_string(),
+                "a [simulation] table is already set in that file; only one file of a case may set it",
+            ));
+        }
+        into.simulation = Some(s);
     }
     if later.pulse.is_some() {
         into.pulse = later.pulse;
@@ -92,6 +101,7 @@ fn merge(into: &mut CaseFile, later: CaseFile) {
     into.contacts.extend(later.contacts);
     into.sensors.extend(later.sensors);
     into.belts.extend(later.belts);
+    Ok(())
 }
 
 /// Applies `[override.<kind>.<name>]` tables of the file `path`.

@@ -13,6 +13,26 @@ pub fn validate(case: &CaseFile) -> Result<(), ModelError> {
         positive(&s.file, "simulation.time_step", s.time_step)?;
         positive(&s.file, "simulation.output_rate", s.output_rate)?;
         finite3(&s.file, "simulation.gravity", &s.gravity)?;
+        let steps = s.end_time / s.time_step;
+        if steps > MAX_STEPS {
+            return Err(ModelError::invalid(
+                &s.file,
+                "simulation.time_step",
+                s.time_step,
+                format!("end_time / time_step = {steps:.3e} steps, more than the {MAX_STEPS:e} a run may take"),
+            ));
+        }
+        if s.end_time * s.output_rate > MAX_SAMPLES {
+            return Err(ModelError::invalid(
+                &s.file,
+                "simulation.output_rate",
+                s.output_rate,
+                format!(
+                    "end_time × output_rate = {:.3e} output samples, more than the {MAX_SAMPLES:e} kept in memory",
+                    s.end_time * s.output_rate
+                ),
+            ));
+        }
         if let Some(stop) = &s.stop {
             positive(&s.file, "simulation.stop.clear_for", stop.clear_for)?;
         }
@@ -212,9 +232,26 @@ fn characteristic(c: &Characteristic) -> Result<(), ModelError> {
     Ok(())
 }
 
+/// Most integration steps a run may take (about 3 hours at 3 µs a step).
+pub const MAX_STEPS: f64 = 4e9;
+/// Most output samples a run may keep (rows of channels.csv): at 300
+/// channels of 8 bytes, 2.4 GB.
+pub const MAX_SAMPLES: f64 = 1e6;
+/// Heaviest body, kg: a loaded truck; more is a typing error, and its
+/// inertia would swamp every contact.
+pub const MAX_MASS: f64 = 1e5;
+
 fn body(b: &Body) -> Result<(), ModelError> {
     let f = |n: &str| format!("body '{}' {n}", b.name);
     positive(&b.file, &f("mass"), b.mass)?;
+    if b.mass > MAX_MASS {
+        return Err(ModelError::invalid(
+            &b.file,
+            f("mass"),
+            b.mass,
+            format!("more than {MAX_MASS:e} kg (a typing error?)"),
+        ));
+    }
     finite3(&b.file, &f("position"), &b.position)?;
     finite3(&b.file, &f("rpy"), &b.rpy)?;
     finite3(&b.file, &f("cg"), &b.cg)?;

@@ -185,7 +185,11 @@ pub(crate) fn validate(vertices: &[Point3<f64>], triangles: &[[u32; 3]]) -> Resu
             .norm_squared()
             .max((c - b).norm_squared())
             .max((a - c).norm_squared());
-        if (b - a).cross(&(c - a)).norm() <= REL_TOL * longest {
+        let area = (b - a).cross(&(c - a)).norm();
+        if !(area.is_finite() && longest.is_finite()) {
+            return Err(DataError::TooLarge { triangle: t });
+        }
+        if area <= REL_TOL * longest {
             return Err(DataError::Degenerate { triangle: t });
         }
     }

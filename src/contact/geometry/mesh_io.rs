@@ -32,6 +32,12 @@ pub enum MeshDataError {
         /// Zero-based triangle index.
         triangle: usize,
     },
+    /// A triangle's edges or area overflow (coordinates scaled too far).
+    #[error("triangle {triangle}: its size is not finite (coordinates or scale too large)")]
+    TooLarge {
+        /// Zero-based triangle index.
+        triangle: usize,
+    },
     /// A triangle repeats another's vertices (it would double the stiffness).
     #[error("triangle {triangle} repeats triangle {first}")]
     Duplicate {
