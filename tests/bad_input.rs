@@ -452,3 +452,17 @@ fn closed_pipe_is_not_a_panic() {
         out.status
     );
 }
+
+/// A duplicated key names itself; a body starting wholly below the ground
+/// plane (it would fall through unseen) stops the run at t = 0.
+#[test]
+fn duplicate_key_and_body_below_the_ground() {
+    check(
+        &GOOD.replace("mass = 1.0", "mass = 1.0\nmass = 2.0"),
+        &["line 11", "duplicate key `mass`"],
+    );
+    check(
+        &GOOD.replace("position = [0.0, 0.0, 0.2]", "position = [0.0, 0.0, -0.5]"),
+        &["'ball_e' starts wholly behind the plane 'ground'"],
+    );
+}

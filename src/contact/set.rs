@@ -145,6 +145,24 @@ impl ContactModel {
         }
     }
 
+    /// The first pair whose ellipsoid lies wholly behind an infinite plane
+    /// (a body started below the ground would pass through it unseen).
+    pub fn behind_a_plane(&self, motion: &impl FrameMotion) -> Option<usize> {
+        self.pairs.iter().position(|pair| {
+            let sb = &self.surfaces[pair.b];
+            let Shape::Plane(p) = &sb.shape else {
+                return false;
+            };
+            if p.rectangle.is_some() {
+                return false;
+            }
+            let world = p.transformed(&motion.pose(sb.frame));
+            let e = self.ellipsoid(pair.a, motion);
+            let n = world.normal.into_inner();
+            n.dot(&(e.centre() - world.point)) + e.support_distance(&n) < 0.0
+        })
+    }
+
     /// Finds contacts, evaluates the force laws and adds the forces to
     /// `f_ext` (spatial, per tree body). Updates the history in `state`.
     pub fn apply(

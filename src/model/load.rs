@@ -48,9 +48,15 @@ fn parse_error(path: &Path, text: &str, e: &toml::de::Error) -> ModelError {
     let line = e
         .span()
         .map(|s| text[..s.start.min(text.len())].lines().count().max(1));
+    let mut message = e.message().trim().to_string();
+    if message == "duplicate key" {
+        if let Some(key) = e.span().and_then(|s| text.get(s)) {
+            message = format!("duplicate key `{}`", key.trim());
+        }
+    }
     let reason = match line {
-        Some(l) => format!("line {l}: {}", e.message().trim()),
-        None => e.message().trim().to_string(),
+        Some(l) => format!("line {l}: {message}"),
+        None => message,
     };
     ModelError::Parse {
         file: path.to_path_buf(),

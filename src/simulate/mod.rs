@@ -73,6 +73,16 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
         data.f_ext.iter_mut().for_each(|f| f.fill(0.0));
         data.tau.fill(0.0);
         let frames = Frames::new(&data.pose, &data.vel, &system.kinematics, t);
+        if step == 0 {
+            if let Some(k) = system.contact.behind_a_plane(&frames) {
+                let pair = &system.contact.pairs[k];
+                let (a, b) = (
+                    &system.contact.surfaces[pair.a].name,
+                    &system.contact.surfaces[pair.b].name,
+                );
+                return Err(failure(t, format!("'{a}' starts wholly behind the plane '{b}' and would pass through it unseen: place it in front"), &channels));
+            }
+        }
         let contact = system.contact.apply(&frames, &mut contact_state, &mut data.f_ext).map_err(|e| {
             let pair = &system.contact.pairs[e.pair];
             let (a, b) = (&system.contact.surfaces[pair.a].name, &system.contact.surfaces[pair.b].name);
