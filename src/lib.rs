@@ -20,3 +20,4 @@ pub mod sensors;
 pub mod signal;
 pub mod simulate;
 pub mod study;
+pub mod vehicle;

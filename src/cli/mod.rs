@@ -3,6 +3,7 @@
 pub mod certify;
 pub mod criteria;
 mod data_root;
+pub mod manoeuvre;
 pub mod occupant;
 pub mod pedestrian;
 pub mod run;
@@ -30,6 +31,8 @@ enum Command {
     Occupant(occupant::Args),
     /// Run the Part 572 Hybrid III certification tests and judge them.
     Certify(certify::Args),
+    /// Three-wheeler rollover manoeuvres (SIS, J-turn, RER), lift-speed search, Table 3, calibration.
+    Manoeuvre(manoeuvre::Args),
     /// Parametric study over a base case (padding, speed, ...): study.csv, plots, summary.
     Study(study::Args),
 }
@@ -43,5 +46,6 @@ pub fn execute(cli: Cli) -> Result<(), String> {
         Command::Occupant(args) => occupant::execute(args),
         Command::Certify(args) => certify::execute(args),
         Command::Study(args) => study::execute(args),
+        Command::Manoeuvre(args) => manoeuvre::execute(args),
     }
 }

@@ -1,0 +1,319 @@
+//! `injury-sim manoeuvre sis|j-turn|rer --passengers N (--speed V | --find-lift)`,
+//! `injury-sim manoeuvre table` and `injury-sim manoeuvre calibrate`: the
+//! three-wheeler's rollover manoeuvres (src/vehicle).
+
+use super::data_root::data_root;
+use clap::Args as ClapArgs;
+use injury_sim::report::{format_table, SummaryRow};
+use injury_sim::vehicle::calibrate::{calibrate, sensitivity, write_calibration};
+use injury_sim::vehicle::data::TriggerMode;
+use injury_sim::vehicle::report::{refined, write_run, write_search, write_table};
+use injury_sim::vehicle::run::Run;
+use injury_sim::vehicle::search::Search;
+use injury_sim::vehicle::sis::linear_range;
+use injury_sim::vehicle::table::{search, steer_scale, table};
+use injury_sim::vehicle::{DynamicsFile, Inputs, Manoeuvre, Scenario, Vehicle, DYNAMICS_FILE};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `injury-sim manoeuvre`.
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// sis | j-turn | rer | table | calibrate.
+    kind: String,
+    /// Passengers behind the driver, 0..3 (Table 2 rows).
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    passengers: i64,
+    /// Entrance speed, m/s.
+    #[arg(long, allow_hyphen_values = true)]
+    speed: Option<f64>,
+    /// Search for the lowest entrance speed at which a wheel lifts.
+    #[arg(long)]
+    find_lift: bool,
+    /// Steer scale: table3 (Table 3's A), headline (A = 0.745°, SIS 1.86°) or model (own A).
+    #[arg(long, default_value = "table3")]
+    inputs: String,
+    /// First steer to the left instead of the paper's right.
+    #[arg(long)]
+    mirror: bool,
+    /// RER countersteer trigger: at-least (roll rate first ≥ threshold) or at-most (first ≤).
+    #[arg(long)]
+    rer_trigger: Option<String>,
+    /// RER trigger threshold, deg/s.
+    #[arg(long, allow_hyphen_values = true)]
+    rer_threshold: Option<f64>,
+    /// Use the estimated parameters, not the calibrated ones.
+    #[arg(long)]
+    uncalibrated: bool,
+    /// Vehicle data file (default: the three-wheeler's).
+    #[arg(long)]
+    vehicle: Option<PathBuf>,
+    /// Output folder (default: reports/manoeuvre/<run>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+fn load(args: &Args) -> Result<DynamicsFile, String> {
+    let path = match &args.vehicle {
+        Some(p) => p.clone(),
+        None => data_root(DYNAMICS_FILE)?.join(DYNAMICS_FILE),
+    };
+    DynamicsFile::load(&path).map_err(|e| e.to_string())
+}
+
+fn parse_inputs(s: &str) -> Result<Inputs, String> {
+    match s {
+        "table3" => Ok(Inputs::Table3),
+        "headline" => Ok(Inputs::Headline),
+        "model" => Ok(Inputs::Model),
+        _ => Err(format!(
+            "--inputs {s:?}: expected table3, headline or model"
+        )),
+    }
+}
+
+fn passengers(p: i64) -> Result<u32, String> {
+    if (0..=3).contains(&p) {
+        Ok(p as u32)
+    } else {
+        Err(format!("--passengers {p}: expected 0, 1, 2 or 3"))
+    }
+}
+
+/// Runs the command.
+pub fn execute(args: Args) -> Result<(), String> {
+    let manoeuvre = match args.kind.as_str() {
+        "sis" => Manoeuvre::Sis,
+        "j-turn" => Manoeuvre::JTurn,
+        "rer" => Manoeuvre::Rer,
+        "table" => return run_table(&args),
+        "calibrate" => return run_calibrate(&args),
+        k => {
+            return Err(format!(
+                "unknown manoeuvre {k:?}: expected sis, j-turn, rer, table or calibrate"
+            ))
+        }
+    };
+    let file = load(&args)?;
+    let p = passengers(args.passengers)?;
+    let inputs = parse_inputs(&args.inputs)?;
+    let tuning = if args.uncalibrated {
+        file.estimates()
+    } else {
+        file.tuning()
+    };
+    let vehicle = Vehicle::new(&file, p, tuning).map_err(|e| e.to_string())?;
+    let (scale, _) = steer_scale(&file, &vehicle, inputs).map_err(|e| e.to_string())?;
+    let mut scenario = Scenario::new(&file, vehicle, manoeuvre, scale);
+    if args.mirror {
+        scenario.sense = 1.0;
+    }
+    if let Some(t) = &args.rer_trigger {
+        scenario.data.rer_trigger = match t.as_str() {
+            "at-least" => TriggerMode::AtLeast,
+            "at-most" => TriggerMode::AtMost,
+            _ => return Err(format!("--rer-trigger {t:?}: expected at-least or at-most")),
+        };
+    }
+    if let Some(th) = args.rer_threshold {
+        if !(th.is_finite() && th > 0.0) {
+            return Err(format!(
+                "--rer-threshold {th}: must be a positive roll rate in deg/s"
+            ));
+        }
+        scenario.data.rer_trigger_deg_s = th;
+    }
+    let name = format!("{}-{p}p-{}", manoeuvre.name(), inputs.name());
+    let (speed, found) = if args.find_lift {
+        let s = search(&scenario).map_err(|e| e.to_string())?;
+        let out = args
+            .out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("reports/manoeuvre").join(format!("{name}-search")));
+        write_search(&out.join("search.csv"), &s).map_err(|e| e.to_string())?;
+        match s.found {
+            Some(f) => {
+                println!(
+                    "{name}: lowest lifting entrance speed {:.2} m/s ({:.1} km/h), {} wheel at {:.3} s; 0.1 m/s grid {:.1} m/s, coarse {:.0} m/s; {} trials",
+                    f.refined, f.refined * 3.6, f.lift.wheel.name(), f.lift.time_s, f.grid, f.coarse, s.trials.len()
+                );
+                (f.refined, Some((s, out)))
+            }
+            None => {
+                println!(
+                    "{name}: no wheel lift up to {} m/s ({} trials; search.csv in {})",
+                    scenario.data.search_max_m_s,
+                    s.trials.len(),
+                    out.display()
+                );
+                return Ok(());
+            }
+        }
+    } else {
+        let v = args
+            .speed
+            .ok_or("--speed V (m/s) or --find-lift is required")?;
+        (v, None)
+    };
+    let run = scenario.run(speed).map_err(|e| e.to_string())?;
+    let out = match (&args.out, &found) {
+        (_, Some((_, out))) => out.clone(),
+        (Some(o), None) => o.clone(),
+        (None, None) => PathBuf::from("reports/manoeuvre").join(format!("{name}-{speed}")),
+    };
+    let rows = summary(&scenario, &run, speed, inputs, found.as_ref().map(|f| &f.0))?;
+    let title = format!("{} {}p {:.2} m/s", manoeuvre.name(), p, speed);
+    write_run(&out, &title, &run, &rows).map_err(|e| e.to_string())?;
+    print!("{}", format_table(&rows));
+    println!("report: {}", out.display());
+    Ok(())
+}
+
+fn summary(
+    s: &Scenario,
+    run: &Run,
+    speed: f64,
+    inputs: Inputs,
+    search: Option<&Search>,
+) -> Result<Vec<SummaryRow>, String> {
+    let mut rows = vec![
+        SummaryRow::new("passengers", s.vehicle.passengers as f64, "").note(s.manoeuvre.name()),
+        SummaryRow::new("entrance speed", speed, "m/s").note(&format!("{:.2} km/h", speed * 3.6)),
+        SummaryRow::new("A", s.scale.a_deg, "deg").note(&format!("inputs: {}", inputs.name())),
+        SummaryRow::new("SIS maximum steer", s.scale.sis_steer_deg, "deg"),
+    ];
+    if let Some(f) = search.and_then(|s| s.found) {
+        rows.push(SummaryRow::new(
+            "lowest lifting speed, refined",
+            f.refined,
+            "m/s",
+        ));
+        rows.push(SummaryRow::new(
+            "lowest lifting speed, 0.1 m/s grid",
+            f.grid,
+            "m/s",
+        ));
+        rows.push(SummaryRow::new(
+            "first lifting speed, coarse",
+            f.coarse,
+            "m/s",
+        ));
+    }
+    match &run.lift {
+        Some(l) => {
+            rows.push(SummaryRow::new("lift time", l.time_s, "s").note(l.wheel.name()));
+            rows.push(SummaryRow::new("speed at lift", l.speed_m_s, "m/s"));
+            rows.push(SummaryRow::new(
+                "roll at lift",
+                l.roll_rad.to_degrees(),
+                "deg",
+            ));
+            rows.push(SummaryRow::new(
+                "lateral acceleration at lift",
+                l.lateral_m_s2 / s.vehicle.gravity_m_s2,
+                "g",
+            ));
+        }
+        None => rows.push(SummaryRow::new("lift time", f64::NAN, "s").note("no wheel lifted")),
+    }
+    if let Some(t) = run.trigger_s {
+        rows.push(SummaryRow::new("countersteer start", t, "s"));
+    }
+    let peak_roll = run
+        .samples
+        .iter()
+        .map(|x| {
+            injury_sim::vehicle::body::orientation(&x.state)
+                .euler_angles()
+                .0
+                .abs()
+        })
+        .fold(0.0, f64::max);
+    rows.push(SummaryRow::new(
+        "peak |roll|",
+        peak_roll.to_degrees(),
+        "deg",
+    ));
+    if run.roll_limited {
+        rows.push(
+            SummaryRow::new(
+                "stopped at roll",
+                injury_sim::vehicle::run::ROLL_LIMIT_RAD.to_degrees(),
+                "deg",
+            )
+            .note("beyond the wheel-only model"),
+        );
+    }
+    if s.manoeuvre == Manoeuvre::Sis {
+        let min_speed = run
+            .samples
+            .iter()
+            .map(|x| injury_sim::vehicle::body::forward_speed(&x.state))
+            .fold(f64::INFINITY, f64::min);
+        rows.push(SummaryRow::new("SIS speed drop", speed - min_speed, "m/s"));
+        let d = &s.data;
+        if let Ok(r) = linear_range(&run.samples, d.sis_delay_s, d.sis_delay_s + d.sis_ramp_s) {
+            rows.push(SummaryRow::new("linear range low", r.low, "m/s^2"));
+            rows.push(SummaryRow::new("linear range high", r.high, "m/s^2"));
+            rows.push(SummaryRow::new("linear range mid", r.mid, "m/s^2"));
+            rows.push(SummaryRow::new("steer at mid (model A)", r.a_deg, "deg"));
+        }
+    }
+    Ok(rows)
+}
+
+fn default_out(args: &Args, name: &str) -> PathBuf {
+    args.out
+        .clone()
+        .unwrap_or_else(|| Path::new("reports/manoeuvre").join(name))
+}
+
+fn run_table(args: &Args) -> Result<(), String> {
+    let file = load(args)?;
+    let inputs = parse_inputs(&args.inputs)?;
+    let tuning = if args.uncalibrated {
+        file.estimates()
+    } else {
+        file.tuning()
+    };
+    let rows = table(&file, tuning, inputs).map_err(|e| e.to_string())?;
+    let out = default_out(args, &format!("table-{}", inputs.name()));
+    write_table(&out.join("table.csv"), &file, &rows).map_err(|e| e.to_string())?;
+    let f = |x: Option<f64>| x.map_or("no lift".to_string(), |v| format!("{v:.2}"));
+    println!(
+        "Table 3 (inputs: {}; model | paper), lowest lifting entrance speed m/s",
+        inputs.name()
+    );
+    println!("pass  SIS low  high   mid  A model  A used |   SIS    paper |  J-turn  paper |   RER    paper");
+    for r in &rows {
+        let c = file
+            .configuration(r.passengers)
+            .map_err(|e| e.to_string())?;
+        println!(
+            "{:>4}  {:>7.2} {:>5.2} {:>5.2} {:>8.3} {:>7.3} | {:>7} {:>6.2} | {:>7} {:>6.2} | {:>7} {:>6.2}",
+            r.passengers, r.range.low, r.range.high, r.range.mid, r.range.a_deg, r.a_deg,
+            f(refined(&r.sis)), c.paper_sis_m_s, f(refined(&r.j_turn)), c.paper_j_turn_m_s, f(refined(&r.rer)), c.paper_rer_m_s
+        );
+    }
+    println!("table: {}", out.join("table.csv").display());
+    Ok(())
+}
+
+fn run_calibrate(args: &Args) -> Result<(), String> {
+    let path = match &args.vehicle {
+        Some(p) => p.clone(),
+        None => data_root(DYNAMICS_FILE)?.join(DYNAMICS_FILE),
+    };
+    let file = load(args)?;
+    let fit = calibrate(&file).map_err(|e| e.to_string())?;
+    println!("{}", fit.describe());
+    write_calibration(&path, &fit).map_err(|e| e.to_string())?;
+    println!("written: [calibration] in {}", path.display());
+    let out = default_out(args, "calibration");
+    let table = sensitivity(&file, fit.tuning).map_err(|e| e.to_string())?;
+    table
+        .write(&out.join("sensitivity.csv"))
+        .map_err(|e| e.to_string())?;
+    print!("{}", table.describe());
+    println!("sensitivity: {}", out.join("sensitivity.csv").display());
+    Ok(())
+}

@@ -1,0 +1,109 @@
+//! One manoeuvre on one vehicle: the steer scale, the turn direction, the
+//! controller (on in the SIS only) and the integration settings, runnable
+//! at any entrance speed.
+
+use super::body::{Loading, Plant};
+use super::data::{DynamicsFile, ManoeuvreData, Vehicle};
+use super::error::VehicleError;
+use super::run::{simulate, Lift, Run, RunOptions};
+use super::steer::{Manoeuvre, Program, SteerScale};
+
+/// Entrance speeds above this are refused, m/s (the vehicle's top speed is 15.3).
+pub const MAX_SPEED_M_S: f64 = 40.0;
+
+/// A manoeuvre ready to run.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub vehicle: Vehicle,
+    pub manoeuvre: Manoeuvre,
+    pub data: ManoeuvreData,
+    pub scale: SteerScale,
+    /// −1: first steer to the right (the paper); +1: mirror image.
+    pub sense: f64,
+    pub step_s: f64,
+    pub record_interval_s: f64,
+}
+
+/// Checks an entrance speed: finite, above 0 and at most [`MAX_SPEED_M_S`].
+pub fn check_speed(speed: f64) -> Result<(), VehicleError> {
+    if speed.is_finite() && speed > 0.0 && speed <= MAX_SPEED_M_S {
+        Ok(())
+    } else {
+        Err(VehicleError::request(
+            "speed",
+            speed,
+            format!("entrance speed must be above 0 and at most {MAX_SPEED_M_S} m/s"),
+        ))
+    }
+}
+
+impl Scenario {
+    /// The paper's right-hand manoeuvre with the file's settings.
+    pub fn new(
+        file: &DynamicsFile,
+        vehicle: Vehicle,
+        manoeuvre: Manoeuvre,
+        scale: SteerScale,
+    ) -> Self {
+        Scenario {
+            vehicle,
+            manoeuvre,
+            data: file.manoeuvres.clone(),
+            scale,
+            sense: -1.0,
+            step_s: file.integration.step_s,
+            record_interval_s: file.integration.record_interval_s,
+        }
+    }
+
+    /// The steer program.
+    pub fn program(&self) -> Program {
+        Program::new(self.manoeuvre, &self.data, self.scale, self.sense)
+    }
+
+    /// The plant at entrance speed `speed` (the controller holds it in the SIS).
+    pub fn plant(&self, speed: f64) -> Plant<'_> {
+        Plant {
+            vehicle: &self.vehicle,
+            loading: Loading::level(self.vehicle.gravity_m_s2),
+            target_speed: (self.manoeuvre == Manoeuvre::Sis).then_some(speed),
+        }
+    }
+
+    /// Runs at entrance speed `speed`, recording samples, through the whole
+    /// manoeuvre (or until the roll limit).
+    pub fn run(&self, speed: f64) -> Result<Run, VehicleError> {
+        check_speed(speed)?;
+        let options = RunOptions {
+            step_s: self.step_s,
+            record_interval_s: Some(self.record_interval_s),
+            stop_at_lift: false,
+        };
+        simulate(
+            &self.plant(speed),
+            self.program(),
+            speed,
+            options,
+            self.manoeuvre.name(),
+        )
+    }
+
+    /// The first wheel lift at entrance speed `speed`, if any (no recording;
+    /// the run stops at the lift).
+    pub fn lift(&self, speed: f64) -> Result<Option<Lift>, VehicleError> {
+        check_speed(speed)?;
+        let options = RunOptions {
+            step_s: self.step_s,
+            record_interval_s: None,
+            stop_at_lift: true,
+        };
+        let run = simulate(
+            &self.plant(speed),
+            self.program(),
+            speed,
+            options,
+            self.manoeuvre.name(),
+        )?;
+        Ok(run.lift)
+    }
+}
