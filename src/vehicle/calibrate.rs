@@ -16,6 +16,7 @@ use super::tyre::pey1_for_peak;
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Bounds of the fitted parameters: rear rate for a 1.5–2.5 Hz corner
 /// frequency of the 2-passenger rear corner (178.7 kg), PKY2 over the
@@ -87,6 +88,7 @@ fn tuning_at(u: &[f64]) -> Tuning {
 
 struct Problem<'a> {
     file: &'a DynamicsFile,
+    evaluations: &'a AtomicU64,
 }
 
 impl CostFunction for Problem<'_> {
@@ -94,6 +96,7 @@ impl CostFunction for Problem<'_> {
     type Output = f64;
 
     fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
         let outside: f64 = u.iter().map(|x| (x - x.clamp(0.0, 1.0)).powi(2)).sum();
         let h = headline(self.file, tuning_at(u))
             .map_err(|e| argmin::core::Error::msg(e.to_string()))?;
@@ -147,7 +150,12 @@ pub fn calibrate(file: &DynamicsFile) -> Result<Fit, VehicleError> {
     let solver = NelderMead::new(simplex)
         .with_sd_tolerance(1e-5)
         .map_err(fail)?;
-    let result = Executor::new(Problem { file }, solver)
+    let evaluations = AtomicU64::new(0);
+    let problem = Problem {
+        file,
+        evaluations: &evaluations,
+    };
+    let result = Executor::new(problem, solver)
         .configure(|s| s.max_iters(MAX_ITERATIONS))
         .run()
         .map_err(fail)?;
