@@ -160,7 +160,7 @@ pub fn execute(args: Args) -> Result<(), String> {
         (Some(o), None) => o.clone(),
         (None, None) => PathBuf::from("reports/manoeuvre").join(format!("{name}-{speed}")),
     };
-    let rows = summary(&scenario, &run, speed, inputs, found.as_ref().map(|f| &f.0))?;
+    let rows = summary(&scenario, &run, speed, inputs, found.as_ref().map(|f| &f.0));
     let title = format!("{} {}p {:.2} m/s", manoeuvre.name(), p, speed);
     write_run(&out, &title, &run, &rows).map_err(|e| e.to_string())?;
     print!("{}", format_table(&rows));
@@ -174,7 +174,7 @@ fn summary(
     speed: f64,
     inputs: Inputs,
     search: Option<&Search>,
-) -> Result<Vec<SummaryRow>, String> {
+) -> Vec<SummaryRow> {
     let mut rows = vec![
         SummaryRow::new("passengers", s.vehicle.passengers as f64, "").note(s.manoeuvre.name()),
         SummaryRow::new("entrance speed", speed, "m/s").note(&format!("{:.2} km/h", speed * 3.6)),
@@ -258,7 +258,7 @@ fn summary(
             rows.push(SummaryRow::new("steer at mid (model A)", r.a_deg, "deg"));
         }
     }
-    Ok(rows)
+    rows
 }
 
 fn default_out(args: &Args, name: &str) -> PathBuf {

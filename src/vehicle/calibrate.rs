@@ -110,7 +110,12 @@ pub struct Fit {
     pub start: Tuning,
     pub tuning: Tuning,
     pub headline: Headline,
+    /// Relative residuals (model − paper)/paper of A, J-turn, RER.
     pub residuals: [f64; 3],
+    /// The same in their units (model − paper): deg, m/s, m/s.
+    pub differences: [f64; 3],
+    /// The paper's values: A (deg), J-turn and RER lift speeds (m/s).
+    pub targets: [f64; 3],
     pub cost: f64,
     pub evaluations: u64,
     pub iterations: u64,
@@ -121,13 +126,14 @@ impl Fit {
     pub fn describe(&self) -> String {
         let s = |x: Option<f64>| x.map_or("no lift".into(), |v| format!("{v:.3} m/s"));
         format!(
-            "calibration (Nelder–Mead, {} iterations, {} evaluations, cost {:.3e}):\n  rear corner rate {:.0} N/m (start {:.0}; bounds {:.0}–{:.0})\n  PKY2 {:.3} (start {:.3}; bounds {}–{})\n  front cornering factor {:.3} (start {:.3}; bounds {}–{})\n  headline A {:.4} deg (paper 0.745, residual {:+.2} %), J-turn {} (paper 7.98, {:+.2} %), RER {} (paper 9.00, {:+.2} %)",
+            "calibration (Nelder–Mead, {} iterations, {} evaluations, cost {:.3e}):\n  rear corner rate {:.0} N/m (start {:.0}; bounds {:.0}–{:.0})\n  PKY2 {:.3} (start {:.3}; bounds {}–{})\n  front cornering factor {:.3} (start {:.3}; bounds {}–{})\n  headline A {:.4} deg (paper {}, residual {:+.2} %), J-turn {} (paper {}, {:+.2} %), RER {} (paper {}, {:+.2} %)",
             self.iterations, self.evaluations, self.cost,
             self.tuning.rear_rate_n_m, self.start.rear_rate_n_m, BOUNDS[0].0, BOUNDS[0].1,
             self.tuning.pky2, self.start.pky2, BOUNDS[1].0, BOUNDS[1].1,
             self.tuning.front_cornering_scale, self.start.front_cornering_scale, BOUNDS[2].0, BOUNDS[2].1,
-            self.headline.a_deg, 100.0 * self.residuals[0], s(self.headline.j_turn), 100.0 * self.residuals[1],
-            s(self.headline.rer), 100.0 * self.residuals[2]
+            self.headline.a_deg, self.targets[0], 100.0 * self.residuals[0],
+            s(self.headline.j_turn), self.targets[1], 100.0 * self.residuals[1],
+            s(self.headline.rer), self.targets[2], 100.0 * self.residuals[2]
         )
     }
 }
@@ -167,17 +173,21 @@ pub fn calibrate(file: &DynamicsFile) -> Result<Fit, VehicleError> {
     let tuning = tuning_at(&best);
     let h = headline(file, tuning)?;
     let residuals = residuals(file, &h);
+    let t = &file.headline;
+    let differences = [t.a_deg, t.j_turn_m_s, t.rer_m_s]
+        .iter()
+        .zip(residuals)
+        .map(|(target, r)| target * r)
+        .collect::<Vec<_>>();
     Ok(Fit {
         start,
         tuning,
         headline: h,
         residuals,
+        differences: [differences[0], differences[1], differences[2]],
+        targets: [t.a_deg, t.j_turn_m_s, t.rer_m_s],
         cost: state.get_best_cost(),
-        evaluations: state
-            .get_func_counts()
-            .get("cost_count")
-            .copied()
-            .unwrap_or(0),
+        evaluations: evaluations.load(Ordering::Relaxed),
         iterations: state.get_iter(),
     })
 }
@@ -215,9 +225,9 @@ pub fn write_calibration(path: &Path, fit: &Fit) -> Result<(), VehicleError> {
         t.rear_rate_n_m,
         t.pky2,
         t.front_cornering_scale,
-        fit.residuals[0] * 0.745,
-        fit.residuals[1] * 7.98,
-        fit.residuals[2] * 9.0,
+        fit.differences[0],
+        fit.differences[1],
+        fit.differences[2],
         fit.evaluations
     );
     DynamicsFile::parse(&section, path)?;

@@ -121,19 +121,25 @@ pub fn write_run(
         ),
         None => p,
     };
-    let x = column(run, |s| s.state[0]);
-    let y = column(run, |s| s.state[1]);
+    let lift_time = run.lift.map_or(f64::INFINITY, |l| l.time_s);
+    let part = |after: bool, k: usize| -> Vec<f64> {
+        run.samples
+            .iter()
+            .filter(|s| (s.t >= lift_time) == after)
+            .map(|s| s.state[k])
+            .collect()
+    };
     let mut path_plot = Plot::new(
         &format!("{title}: path of the CG"),
         "x (m)",
         "y (m, left positive)",
     )
-    .series("CG path", &x, &y);
+    .series("CG path", &part(false, 0), &part(false, 1));
     if let Some(l) = &run.lift {
         path_plot = path_plot.series(
-            &format!("{} lift", l.wheel.name()),
-            &[l.state[0]],
-            &[l.state[1]],
+            &format!("after the {} wheel lifts", l.wheel.name()),
+            &part(true, 0),
+            &part(true, 1),
         );
     }
     write_grid_png(&dir.join("path.png"), &[path_plot], 1)?;
