@@ -589,6 +589,24 @@ fn e14_magic_formula_identities() {
     let _: MagicFormula = mf;
 }
 
+/// The plant on level ground with the controller off, and a program
+/// without steer (a J-turn with A = 0).
+fn at_rest<'a>(f: &DynamicsFile, v: &'a Vehicle) -> (Plant<'a>, Program) {
+    let plant = Plant {
+        vehicle: v,
+        loading: Loading::level(G),
+        target_speed: None,
+    };
+    let scale = SteerScale {
+        sis_steer_deg: 1.0,
+        a_deg: 0.0,
+    };
+    (
+        plant,
+        Program::new(Manoeuvre::JTurn, &f.manoeuvres, scale, -1.0),
+    )
+}
+
 /// Rigid, frictionless vehicle released at rest balanced on the front and
 /// left rear wheels, rotated by `theta` about that tipping axis: true if it
 /// capsizes (roll past 45°), false if the right rear wheel comes down again.
@@ -597,20 +615,7 @@ fn released(theta_deg: f64) -> bool {
     f.tyre.pdy1 = 1e-12;
     f.tyre.rolling_resistance = 0.0;
     let v = vehicle(&f, 0);
-    let plant = Plant {
-        vehicle: &v,
-        loading: Loading::level(G),
-        target_speed: None,
-    };
-    let program = Program::new(
-        Manoeuvre::JTurn,
-        &f.manoeuvres,
-        SteerScale {
-            sis_steer_deg: 1.0,
-            a_deg: 0.0,
-        },
-        -1.0,
-    );
+    let (plant, program) = at_rest(&f, &v);
     let (a, b, h, t) = (v.cg_to_front_m, v.cg_to_rear_m, v.cg_height_m, v.track_m);
     let front = Vector3::new(a, 0.0, -h);
     let axis = Unit::new_normalize(Vector3::new(-b, t / 2.0, -h) - front);
@@ -652,20 +657,7 @@ fn e17_e21_heave_pitch_frequencies_and_energy_without_damping() {
     f.suspension.rear_damping_n_s_m = 0.0;
     f.tyre.rolling_resistance = 0.0;
     let v = vehicle(&f, 0);
-    let plant = Plant {
-        vehicle: &v,
-        loading: Loading::level(G),
-        target_speed: None,
-    };
-    let program = Program::new(
-        Manoeuvre::JTurn,
-        &f.manoeuvres,
-        SteerScale {
-            sis_steer_deg: 1.0,
-            a_deg: 0.0,
-        },
-        -1.0,
-    );
+    let (plant, program) = at_rest(&f, &v);
     // K = Σ k_i [1, −x_i]ᵀ[1, −x_i] against diag(m, Iyy) in (heave up, pitch
     // nose down), less m·g·h in pitch: the contacts are body points a height h
     // below the CG, so pitching moves the whole static load m·g along x by h·θ.

@@ -44,8 +44,6 @@ pub struct WheelForces {
     /// Lateral and longitudinal force in the tyre's road-plane axes, N.
     pub lateral_n: f64,
     pub longitudinal_n: f64,
-    /// Rolling-resistance part of the longitudinal force, N.
-    pub rolling_n: f64,
     pub slip_rad: f64,
     /// Corner compression, m (negative: the wheel is off the road by that much).
     pub compression_m: f64,
@@ -107,20 +105,25 @@ impl Plant<'_> {
 
     /// Unclamped force and compression of corner `i` (N, m).
     pub fn corner(&self, y: &State, i: usize) -> (f64, f64) {
-        let rot = orientation(y);
+        self.corners(y)[i]
+    }
+
+    /// Unclamped force and compression of every corner (N, m).
+    pub fn corners(&self, y: &State) -> [(f64, f64); 3] {
+        let rot = orientation(y).to_rotation_matrix();
         let omega = Vector3::new(y[10], y[11], y[12]);
-        let c = &self.vehicle.corners[i];
-        let r = rot * c.position;
-        let z = y[2] + r.z;
-        let vz = y[9] + (rot * omega.cross(&c.position)).z;
-        let compression = c.static_load_n / c.rate_n_m - z;
-        (c.rate_n_m * compression - c.damping_n_s_m * vz, compression)
+        self.vehicle.corners.each_ref().map(|c| {
+            let z = y[2] + (rot * c.position).z;
+            let vz = y[9] + (rot * omega.cross(&c.position)).z;
+            let compression = c.static_load_n / c.rate_n_m - z;
+            (c.rate_n_m * compression - c.damping_n_s_m * vz, compression)
+        })
     }
 
     /// The derivative of `y` at time `t` with front-wheel steer `steer` (rad).
     pub fn rates(&self, t: f64, y: &State, steer: f64) -> Rates {
         let v = self.vehicle;
-        let rot = orientation(y);
+        let rot = orientation(y).to_rotation_matrix();
         let x = Vector3::new(y[0], y[1], y[2]);
         let vel = Vector3::new(y[7], y[8], y[9]);
         let omega = Vector3::new(y[10], y[11], y[12]);
@@ -128,7 +131,7 @@ impl Plant<'_> {
             Some(target) => rear_torques(
                 v.controller_gain,
                 target,
-                (rot.inverse() * vel).x,
+                (rot.transpose() * vel).x,
                 omega.z,
                 arm_length(v.controller_arm, v.cg_to_rear_m, v.track_m),
             ),
@@ -150,8 +153,11 @@ impl Plant<'_> {
             if normal == 0.0 {
                 continue;
             }
-            let delta = if i == 0 { steer } else { 0.0 };
-            let heading = rot * Vector3::new(delta.cos(), delta.sin(), 0.0);
+            let heading = if i == 0 {
+                rot * Vector3::new(steer.cos(), steer.sin(), 0.0)
+            } else {
+                rot * Vector3::x()
+            };
             let xt = Vector3::new(heading.x, heading.y, 0.0).normalize();
             let yt = Vector3::new(-xt.y, xt.x, 0.0);
             let vx = point_velocity.dot(&xt);
@@ -165,12 +171,15 @@ impl Plant<'_> {
             };
             let fy0 = v.tyre.lateral_force(slip, normal, c.cornering_scale);
             let lateral = combined_lateral(fy0, drive, v.mu_x, normal);
-            let rolling = rolling_resistance(v.rolling_resistance, normal, vx, v.smoothing_m_s);
-            let brake = -self.loading.brake * normal * (vx / v.smoothing_m_s).tanh();
-            let longitudinal = drive + rolling + brake;
+            let resisting = rolling_resistance(
+                v.rolling_resistance + self.loading.brake,
+                normal,
+                vx,
+                v.smoothing_m_s,
+            );
+            let longitudinal = drive + resisting;
             w.lateral_n = lateral;
             w.longitudinal_n = longitudinal;
-            w.rolling_n = rolling;
             w.slip_rad = slip;
             let f = Vector3::new(0.0, 0.0, normal) + xt * longitudinal + yt * lateral;
             let lever = Vector3::new(r.x, r.y, -x.z);
@@ -179,7 +188,7 @@ impl Plant<'_> {
         }
         let acceleration = force / v.mass_kg + self.gravity(t);
         let inertia = v.inertia;
-        let body_moment = rot.inverse() * moment;
+        let body_moment = rot.transpose() * moment;
         let gyro = omega.cross(&inertia.component_mul(&omega));
         let alpha = (body_moment - gyro).component_div(&inertia);
         let q = Quaternion::new(y[3], y[4], y[5], y[6]);

@@ -13,6 +13,7 @@ use super::scenario::Scenario;
 use super::steer::{Manoeuvre, SteerScale};
 use super::table::{characterise, parallel, search};
 use super::tyre::pey1_for_peak;
+use crate::model::ModelError;
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use std::path::Path;
@@ -195,7 +196,7 @@ pub fn calibrate(file: &DynamicsFile) -> Result<Fit, VehicleError> {
 /// Replaces (or appends) the `[calibration]` table at the end of the data
 /// file with the fit, keeping everything above it, atomically.
 pub fn write_calibration(path: &Path, fit: &Fit) -> Result<(), VehicleError> {
-    let text = std::fs::read_to_string(path).map_err(|e| VehicleError::Io {
+    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
         file: path.to_path_buf(),
         reason: e.to_string(),
     })?;
@@ -231,10 +232,11 @@ pub fn write_calibration(path: &Path, fit: &Fit) -> Result<(), VehicleError> {
         fit.evaluations
     );
     DynamicsFile::parse(&section, path)?;
-    crate::report::write_atomically(path, section.as_bytes()).map_err(|e| VehicleError::Io {
+    crate::report::write_atomically(path, section.as_bytes()).map_err(|e| ModelError::Io {
         file: path.to_path_buf(),
         reason: e.to_string(),
-    })
+    })?;
+    Ok(())
 }
 
 /// One line of the sensitivity table.
@@ -341,6 +343,21 @@ fn speed(x: Option<f64>) -> String {
     x.map_or("no lift".into(), |v| format!("{v:.3}"))
 }
 
+impl Sensitivity {
+    /// Parameter, range and the four lift speeds as text.
+    fn cells(&self) -> [String; 7] {
+        [
+            self.parameter.clone(),
+            self.low.to_string(),
+            self.high.to_string(),
+            speed(self.j_turn[0]),
+            speed(self.j_turn[1]),
+            speed(self.rer[0]),
+            speed(self.rer[1]),
+        ]
+    }
+}
+
 impl SensitivityTable {
     /// The table for the terminal.
     pub fn describe(&self) -> String {
@@ -349,15 +366,10 @@ impl SensitivityTable {
             speed(self.base_j_turn), speed(self.base_rer), "parameter", "low", "high", "J low", "J high", "RER low", "RER high"
         );
         for l in &self.lines {
+            let c = l.cells();
             s += &format!(
-                "{:<26} {:>9.4} {:>9.4} | {:>8} {:>8} | {:>8} {:>8}\n",
-                l.parameter,
-                l.low,
-                l.high,
-                speed(l.j_turn[0]),
-                speed(l.j_turn[1]),
-                speed(l.rer[0]),
-                speed(l.rer[1])
+                "{:<26} {:>9} {:>9} | {:>8} {:>8} | {:>8} {:>8}\n",
+                c[0], c[1], c[2], c[3], c[4], c[5], c[6]
             );
         }
         s
@@ -374,16 +386,7 @@ impl SensitivityTable {
             speed(self.base_rer)
         );
         for l in &self.lines {
-            text += &format!(
-                "{},{},{},{},{},{},{}\n",
-                l.parameter,
-                l.low,
-                l.high,
-                speed(l.j_turn[0]),
-                speed(l.j_turn[1]),
-                speed(l.rer[0]),
-                speed(l.rer[1])
-            );
+            text += &(l.cells().join(",") + "\n");
         }
         crate::report::write_atomically(path, text.as_bytes()).map_err(|e| {
             crate::report::ReportError::Io {

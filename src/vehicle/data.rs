@@ -4,6 +4,7 @@
 
 use super::error::VehicleError;
 use super::tyre::MagicFormula;
+use crate::model::ModelError;
 use nalgebra::Vector3;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -185,7 +186,7 @@ pub struct Tuning {
 impl DynamicsFile {
     /// Reads and checks a data file.
     pub fn load(path: &Path) -> Result<Self, VehicleError> {
-        let text = std::fs::read_to_string(path).map_err(|e| VehicleError::Io {
+        let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
             file: path.to_path_buf(),
             reason: e.to_string(),
         })?;
@@ -194,7 +195,7 @@ impl DynamicsFile {
 
     /// Parses and checks data-file text; `path` names it in errors.
     pub fn parse(text: &str, path: &Path) -> Result<Self, VehicleError> {
-        let mut file: DynamicsFile = toml::from_str(text).map_err(|e| VehicleError::Parse {
+        let mut file: DynamicsFile = toml::from_str(text).map_err(|e| ModelError::Parse {
             file: path.to_path_buf(),
             reason: e.message().to_string(),
         })?;

@@ -1,24 +1,13 @@
 //! Errors of the vehicle-dynamics layer: each prints as one line.
 
-use std::path::PathBuf;
+use crate::model::ModelError;
 
 /// Why a vehicle file could not be used or a manoeuvre could not be run.
 #[derive(Debug, thiserror::Error)]
 pub enum VehicleError {
-    /// The data file could not be read.
-    #[error("{file}: cannot read: {reason}")]
-    Io { file: PathBuf, reason: String },
-    /// The data file is not valid TOML or does not match the schema.
-    #[error("{file}: {reason}")]
-    Parse { file: PathBuf, reason: String },
-    /// A value in the data file is out of range or inconsistent.
-    #[error("{file}: {field} = {value}: {reason}")]
-    Invalid {
-        file: PathBuf,
-        field: String,
-        value: String,
-        reason: String,
-    },
+    /// The data file could not be read, parsed or has a bad value (file, field, value).
+    #[error(transparent)]
+    File(#[from] ModelError),
     /// A run request is out of range (speed, passengers, step).
     #[error("{field} = {value}: {reason}")]
     Request {
@@ -39,19 +28,14 @@ pub enum VehicleError {
 }
 
 impl VehicleError {
-    /// A [`VehicleError::Invalid`] for `file`.
+    /// A bad value in the data file `file` (a [`ModelError::Invalid`]).
     pub fn invalid(
         file: &std::path::Path,
         field: impl Into<String>,
         value: impl std::fmt::Debug,
         reason: impl Into<String>,
     ) -> Self {
-        VehicleError::Invalid {
-            file: file.to_path_buf(),
-            field: field.into(),
-            value: format!("{value:?}"),
-            reason: reason.into(),
-        }
+        ModelError::invalid(file, field, value, reason).into()
     }
 
     /// A [`VehicleError::Request`].

@@ -58,6 +58,11 @@ pub struct Run {
     pub roll_limited: bool,
 }
 
+/// The ZYX roll angle of a state, rad.
+fn roll(y: &State) -> f64 {
+    orientation(y).euler_angles().0
+}
+
 /// One classical RK4 step of length `h` from `(t, y)` (the steer program
 /// has no breakpoint inside the step).
 pub fn rk4(plant: &Plant, program: &Program, t: f64, y: &State, h: f64) -> State {
@@ -156,7 +161,7 @@ pub fn simulate(
             }
         }
         if lift.is_none() {
-            let up = |z: &State| (0..3).any(|i| plant.corner(z, i).0 <= 0.0);
+            let up = |z: &State| plant.corners(z).iter().any(|c| c.0 <= 0.0);
             if up(&y1) {
                 let (s, ys) = locate(plant, &program, t, &y, t1 - t, up);
                 let i = (0..3).find(|&i| plant.corner(&ys, i).0 <= 0.0).unwrap_or(0);
@@ -165,7 +170,7 @@ pub fn simulate(
                     wheel: Wheel::ALL[i],
                     time_s: t + s,
                     speed_m_s: forward_speed(&ys),
-                    roll_rad: orientation(&ys).euler_angles().0,
+                    roll_rad: roll(&ys),
                     lateral_m_s2: horizontal_lateral(&ys, &rates.acceleration),
                     state: ys,
                 });
@@ -190,7 +195,7 @@ pub fn simulate(
             trigger_s = Some(t1);
         }
         (t, y) = (t1, y1);
-        if orientation(&y).euler_angles().0.abs() > ROLL_LIMIT_RAD {
+        if roll(&y).abs() > ROLL_LIMIT_RAD {
             roll_limited = true;
             break;
         }

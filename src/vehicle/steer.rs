@@ -59,6 +59,13 @@ impl Trigger {
     }
 }
 
+/// Straight for `delay` s, then a ramp at `rate` to `sense`·`steer` (rad):
+/// the knots and the end of the ramp.
+fn ramp(delay: f64, steer: f64, rate: f64, sense: f64) -> (Vec<(f64, f64)>, f64) {
+    let t1 = delay + steer / rate;
+    (vec![(0.0, 0.0), (delay, 0.0), (t1, sense * steer)], t1)
+}
+
 /// A piecewise-linear steer history, constant after its last knot, with an
 /// optional pending countersteer.
 #[derive(Debug, Clone, PartialEq)]
@@ -96,21 +103,23 @@ impl Program {
                 }
             }
             Manoeuvre::JTurn => {
-                let steer = data.j_turn_steer_factor * a;
-                let rate = data.j_turn_rate_factor * sis_rate;
-                let t1 = d0 + steer / rate;
+                let (knots, t1) = ramp(
+                    d0,
+                    data.j_turn_steer_factor * a,
+                    data.j_turn_rate_factor * sis_rate,
+                    sense,
+                );
                 Program {
-                    knots: vec![(0.0, 0.0), (d0, 0.0), (t1, sense * steer)],
+                    knots,
                     end_s: data.j_turn_end_s.max(t1),
                     trigger: None,
                 }
             }
             Manoeuvre::Rer => {
-                let steer = data.rer_steer_factor * a;
-                let rate = data.rer_rate_factor * sis_rate;
-                let t1 = d0 + steer / rate;
+                let (steer, rate) = (data.rer_steer_factor * a, data.rer_rate_factor * sis_rate);
+                let (knots, t1) = ramp(d0, steer, rate, sense);
                 Program {
-                    knots: vec![(0.0, 0.0), (d0, 0.0), (t1, sense * steer)],
+                    knots,
                     end_s: data.rer_end_s.max(t1),
                     trigger: Some(Trigger {
                         from_s: t1,

@@ -22,9 +22,12 @@ pub struct MagicFormula {
 }
 
 impl MagicFormula {
-    /// Cornering stiffness dFy/dα at α = 0, N/rad (before any scale).
+    /// Cornering stiffness dFy/dα at α = 0, N/rad (before any scale):
+    /// PKY1·Fz0·sin(2·atan(x)) with x = Fz/(PKY2·Fz0), evaluated as the
+    /// identical 2x/(1 + x²).
     pub fn cornering_stiffness(&self, fz: f64) -> f64 {
-        self.pky1 * self.fz0 * (2.0 * (fz / (self.pky2 * self.fz0)).atan()).sin()
+        let x = fz / (self.pky2 * self.fz0);
+        self.pky1 * self.fz0 * 2.0 * x / (1.0 + x * x)
     }
 
     /// Pure lateral force, N, at slip angle `alpha` (rad) and load `fz` (N),
@@ -54,7 +57,8 @@ pub fn combined_lateral(fy0: f64, fx: f64, mu_x: f64, fz: f64) -> f64 {
     fy0 * (1.0 - u * u).sqrt()
 }
 
-/// Rolling resistance, N, along the wheel heading: −f·Fz·tanh(vx/ε).
+/// A force opposing the rolling direction, N, along the wheel heading:
+/// −f·Fz·tanh(vx/ε) (rolling resistance; a brake with f its share of the load).
 pub fn rolling_resistance(coefficient: f64, fz: f64, vx: f64, smoothing: f64) -> f64 {
     -coefficient * fz.max(0.0) * (vx / smoothing).tanh()
 }
