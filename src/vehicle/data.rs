@@ -244,19 +244,14 @@ impl DynamicsFile {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(VehicleError::invalid(f, field, v, "must be positive"))
+                Err(ModelError::invalid(f, field, v, "must be positive"))
             }
         };
         let non_negative = |field: &str, v: f64| {
             if v.is_finite() && v >= 0.0 {
                 Ok(())
             } else {
-                Err(VehicleError::invalid(
-                    f,
-                    field,
-                    v,
-                    "must be zero or positive",
-                ))
+                Err(ModelError::invalid(f, field, v, "must be zero or positive"))
             }
         };
         let g = &self.geometry;
@@ -280,20 +275,22 @@ impl DynamicsFile {
         positive("tyre.smoothing_m_s", t.smoothing_m_s)?;
         non_negative("tyre.rolling_resistance", t.rolling_resistance)?;
         if !(t.pcy1 > 0.0 && t.pcy1 < 2.0) {
-            return Err(VehicleError::invalid(
+            return Err(ModelError::invalid(
                 f,
                 "tyre.pcy1",
                 t.pcy1,
                 "shape factor must lie in (0, 2)",
-            ));
+            )
+            .into());
         }
         if !(t.pey1.is_finite() && t.pey1 <= 1.0) || !t.pey2.is_finite() || !t.pdy2.is_finite() {
-            return Err(VehicleError::invalid(
+            return Err(ModelError::invalid(
                 f,
                 "tyre.pey1",
                 t.pey1,
                 "curvature must be finite and at most 1",
-            ));
+            )
+            .into());
         }
         positive(
             "controller.gain_n_m_per_m_s",
@@ -339,12 +336,13 @@ impl DynamicsFile {
             self.integration.record_interval_s,
         )?;
         if self.configuration.is_empty() {
-            return Err(VehicleError::invalid(
+            return Err(ModelError::invalid(
                 f,
                 "configuration",
                 "[]",
                 "at least one row is needed",
-            ));
+            )
+            .into());
         }
         for (i, c) in self.configuration.iter().enumerate() {
             let field = |name: &str| format!("configuration[{i}].{name}");
@@ -359,7 +357,7 @@ impl DynamicsFile {
                 ("cg_to_rear_m", c.cg_to_rear_m),
             ] {
                 if !(v.is_finite() && v > 0.0 && v < g.wheelbase_m) {
-                    return Err(VehicleError::invalid(
+                    return Err(ModelError::invalid(
                         f,
                         field(name),
                         v,
@@ -367,12 +365,13 @@ impl DynamicsFile {
                             "the CG must lie inside the wheelbase (0, {} m)",
                             g.wheelbase_m
                         ),
-                    ));
+                    )
+                    .into());
                 }
             }
             let sum = c.cg_to_front_m + c.cg_to_rear_m;
             if (sum - g.wheelbase_m).abs() > 1e-3 {
-                return Err(VehicleError::invalid(
+                return Err(ModelError::invalid(
                     f,
                     field("cg_to_rear_m"),
                     c.cg_to_rear_m,
@@ -380,7 +379,8 @@ impl DynamicsFile {
                         "a + b = {sum} m differs from the wheelbase {} m",
                         g.wheelbase_m
                     ),
-                ));
+                )
+                .into());
             }
         }
         if let Some(c) = &self.calibration {

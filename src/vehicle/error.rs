@@ -28,16 +28,6 @@ pub enum VehicleError {
 }
 
 impl VehicleError {
-    /// A bad value in the data file `file` (a [`ModelError::Invalid`]).
-    pub fn invalid(
-        file: &std::path::Path,
-        field: impl Into<String>,
-        value: impl std::fmt::Debug,
-        reason: impl Into<String>,
-    ) -> Self {
-        ModelError::invalid(file, field, value, reason).into()
-    }
-
     /// A [`VehicleError::Request`].
     pub fn request(
         field: impl Into<String>,
