@@ -158,7 +158,13 @@ pub fn write_run(
         per_wheel("normal force", "N", &|w| w.normal_n).limit("lift (N = 0)", 0.0),
         per_wheel("lateral force", "N", &|w| w.lateral_n),
         per_wheel("longitudinal force", "N", &|w| w.longitudinal_n),
-        per_wheel("slip angle", "deg", &|w| w.slip_rad.to_degrees()),
+        per_wheel("slip angle (gaps: wheel in the air)", "deg", &|w| {
+            if w.normal_n > 0.0 {
+                w.slip_rad.to_degrees()
+            } else {
+                f64::NAN
+            }
+        }),
     ];
     write_grid_png(&dir.join("wheel_forces.png"), &forces, 2)?;
     let deg = |f: &dyn Fn(&Sample) -> f64| column(run, |s| f(s).to_degrees());
