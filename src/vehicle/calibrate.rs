@@ -210,19 +210,27 @@ pub fn write_calibration(path: &Path, fit: &Fit) -> Result<(), VehicleError> {
     let max = |x: Option<f64>| x.unwrap_or(f64::NAN);
     let section = format!(
         "{head}\n\n{marker} (Nelder-Mead, {} iterations, {} evaluations, cost {:e}) [C]:\n\
-         # rear rate, PKY2 and front cornering factor, bounded to {:?}, fitted to the\n\
+         # rear rate ({}-{} N/m), PKY2 ({}-{}) and front cornering factor ({}-{}), fitted to the\n\
          # headline A and J-turn/RER lift speeds of [headline]. The model then gave\n\
-         # A = {} deg, J-turn {} m/s, RER {} m/s (start: {:?}).\n\
+         # A = {} deg, J-turn {} m/s, RER {} m/s (start: {} N/m, {}, {});\n\
+         # residual_* = model - paper, in deg and m/s.\n\
          [calibration]\nrear_rate_n_m = {}\npky2 = {}\nfront_cornering_scale = {}\n\
          residual_a_deg = {}\nresidual_j_turn_m_s = {}\nresidual_rer_m_s = {}\nevaluations = {}\n",
         fit.iterations,
         fit.evaluations,
         fit.cost,
-        BOUNDS,
+        BOUNDS[0].0,
+        BOUNDS[0].1,
+        BOUNDS[1].0,
+        BOUNDS[1].1,
+        BOUNDS[2].0,
+        BOUNDS[2].1,
         h.a_deg,
         max(h.j_turn),
         max(h.rer),
-        fit.start,
+        fit.start.rear_rate_n_m,
+        fit.start.pky2,
+        fit.start.front_cornering_scale,
         t.rear_rate_n_m,
         t.pky2,
         t.front_cornering_scale,
