@@ -202,13 +202,15 @@ fn every_case_closes_the_energy_balance_and_writes_the_report() {
             "channels.csv",
             "summary.csv",
             "head_acceleration.png",
-            "chest_neck.png",
-            "femur.png",
-            "restraint.png",
+            "chest.png",
+            "neck.png",
+            "legs.png",
             "kinematics.png",
+            "report.html",
         ] {
             assert!(out.join(f).is_file(), "{seat:?} {belt:?}: {f}");
         }
+        assert_eq!(out.join("restraint.png").is_file(), belt != Belt::None);
         let t = injury_sim::signal::ChannelTable::read(&out.join("channels.csv"), None).unwrap();
         let balance = t.values("energy_balance_error").unwrap();
         let external = t.values("energy_external_work").unwrap();

@@ -1,12 +1,15 @@
-//! kinematics.png: snapshots recorded during a run and drawn as side and
-//! front views.
+//! kinematics.png: snapshots recorded during a run (surfaces, belts,
+//! markers, which surfaces touch) and drawn as a filmstrip of side and front
+//! views.
 
+use injury_sim::cases::run::record;
 use injury_sim::contact::geometry::{Plane, TriMeshSurface};
 use injury_sim::contact::set::{ContactModel, Frame, FrameMotion, Shape, SurfaceModel};
 use injury_sim::report::{
-    write_kinematics_png, ReportError, Snapshot, SnapshotRecorder, KINEMATICS_SIZE,
-    SNAPSHOT_INTERVAL,
+    write_kinematics_png, ReportError, Scene, Snapshot, SnapshotRecorder, SNAPSHOT_INTERVAL,
+    TOUCH_N,
 };
+use injury_sim::sensors::SensorKind;
 use injury_sim::{assemble, model, simulate};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, UnitVector3, Vector3, Vector6};
 use std::path::PathBuf;
@@ -25,9 +28,9 @@ fn decode(path: &PathBuf) -> image::RgbImage {
 /// A stick pedestrian pivoting about its feet onto a moving wedge-shaped
 /// vehicle front: body 0 tilts back by up to 75° over 140 ms, the vehicle
 /// (kinematic 0) drives forward at 8 m/s from x = −1.2 m.
-struct Scene(f64);
+struct Motion(f64);
 
-impl FrameMotion for Scene {
+impl FrameMotion for Motion {
     fn pose(&self, frame: Frame) -> Isometry3<f64> {
         let t = self.0;
         match frame {
@@ -141,35 +144,59 @@ fn scene() -> ContactModel {
     c
 }
 
-#[test]
-fn synthetic_pedestrian_figure_is_drawn_with_a_colour_per_instant() {
-    let contact = scene();
-    let snapshots: Vec<Snapshot> = (0..8)
-        .map(|k| k as f64 * SNAPSHOT_INTERVAL)
-        .map(|t| Snapshot::capture(&contact, &Scene(t), t))
-        .collect();
-    let path = out("kinematics_synthetic.png");
-    write_kinematics_png(&path, &snapshots, "Pedestrian impact at 8 m/s (synthetic)").unwrap();
-    let img = decode(&path);
-    assert_eq!(img.dimensions(), KINEMATICS_SIZE);
-    let dark_title = (500..1000)
-        .flat_map(|x| (0..40).map(move |y| (x, y)))
-        .filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c < 100))
-        .count();
-    assert!(dark_title > 100, "title pixels: {dark_title}");
-    // Early instants dark blue, late ones red: both ends of the ramp appear.
-    let has = |rgb: [u8; 3]| img.pixels().any(|p| p.0 == rgb);
-    assert!(has([40, 30, 120]) && has([200, 25, 30]));
+/// Pixels of exactly `rgb`.
+fn count(img: &image::RgbImage, rgb: [u8; 3]) -> usize {
+    img.pixels().filter(|p| p.0 == rgb).count()
 }
 
 #[test]
-fn head_drop_run_records_a_snapshot_every_20_ms() {
+fn synthetic_pedestrian_filmstrip_has_a_panel_per_instant_and_event() {
+    let contact = scene();
+    let snapshots: Vec<Snapshot> = (0..=120)
+        .map(|k| k as f64 * SNAPSHOT_INTERVAL)
+        .map(|t| Snapshot::capture(&Scene::surfaces(&contact), &Motion(t), t))
+        .collect();
+    let path = out("kinematics_synthetic.png");
+    let plain = write_kinematics_png(
+        &path,
+        &snapshots,
+        "Pedestrian impact at 8 m/s (synthetic)",
+        &[],
+    )
+    .unwrap();
+    let img = decode(&path);
+    // 0, 20, …, 120 ms: 7 panels, one strip of side and front rows.
+    let with_event = write_kinematics_png(
+        &out("kinematics_synthetic_event.png"),
+        &snapshots,
+        "Pedestrian impact at 8 m/s (synthetic)",
+        &[("bonnet contact".into(), 0.0513)],
+    )
+    .unwrap();
+    let img_event = image::load_from_memory(&with_event).unwrap().to_rgb8();
+    assert_ne!(plain, with_event);
+    assert!(
+        img_event.height() > img.height(),
+        "an eighth panel (the event) wraps the strip: {} vs {} px",
+        img_event.height(),
+        img.height()
+    );
+    // Bodies in one fill, vehicle surfaces in the grey fill; nothing touches
+    // (no contact channels were given): the orange is the legend's 26 × 16
+    // swatch alone.
+    assert!(count(&img, [92, 130, 180]) > 5000);
+    assert!(count(&img, [190, 190, 190]) > 2000);
+    assert_eq!(count(&img, [235, 110, 20]), 26 * 16);
+}
+
+#[test]
+fn head_drop_run_records_a_snapshot_every_interval_and_observing_changes_nothing() {
     let case = model::load_case(
         &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("cases/examples/head_drop.toml"),
     )
     .unwrap();
     let system = assemble::assemble(&case).unwrap();
-    let mut recorder = SnapshotRecorder::new(&system.contact, SNAPSHOT_INTERVAL);
+    let mut recorder = SnapshotRecorder::new(Scene::of(&system), SNAPSHOT_INTERVAL);
     let channels = simulate::run_with(&system, &mut recorder).unwrap();
     assert_eq!(
         channels,
@@ -177,30 +204,126 @@ fn head_drop_run_records_a_snapshot_every_20_ms() {
         "observing changes nothing"
     );
     let times: Vec<f64> = recorder.snapshots().iter().map(|s| s.time).collect();
-    assert_eq!(times.len(), 16, "{times:?}");
+    let expected = (system.run.end_time / SNAPSHOT_INTERVAL).round() as usize + 1;
+    assert_eq!(times.len(), expected, "{times:?}");
     for (k, t) in times.iter().enumerate() {
         assert!((t - k as f64 * SNAPSHOT_INTERVAL).abs() < 1e-9, "{times:?}");
+    }
+    // The head_cg marker is the head_cg channel, sample for sample.
+    let col = |n: &str| channels.names.iter().position(|h| h == n).unwrap();
+    let (cx, cz) = (col("head_cg_x (m)"), col("head_cg_z (m)"));
+    for s in recorder.snapshots() {
+        let row = channels
+            .rows
+            .iter()
+            .find(|r| (r[0] - s.time).abs() < 1e-12)
+            .unwrap();
+        let (_, p) = s.markers.iter().find(|m| m.0 == "head_cg").unwrap();
+        assert!((p.x - row[cx]).abs() < 1e-12 && (p.z - row[cz]).abs() < 1e-12);
     }
     let path = out("kinematics_head_drop.png");
     write_kinematics_png(
         &path,
         recorder.snapshots(),
         "Head drop 0.376 m onto a rigid plate",
+        &[],
     )
     .unwrap();
-    assert_eq!(decode(&path).dimensions(), KINEMATICS_SIZE);
+    assert!(count(&decode(&path), [92, 130, 180]) > 500);
+}
+
+/// The surfaces marked as touching are those of contact groups whose force
+/// channel is above the touch threshold, and the head touches at the head
+/// impact the channels record.
+#[test]
+fn touching_surfaces_agree_with_the_contact_force_channels() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let file = root.join("cases/pedestrian_offset_30.toml");
+    let system = assemble::assemble(&model::load_case(&file).unwrap()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let recorded = record(&system, &file, dir.path()).unwrap();
+    let c = &recorded.channels;
+    let force = |group: &str, t: f64| {
+        let k = c
+            .names
+            .iter()
+            .position(|n| *n == format!("{group}_f (N)"))
+            .unwrap();
+        c.rows.iter().find(|r| (r[0] - t).abs() < 1e-9).unwrap()[k]
+    };
+    let groups: Vec<&str> = c
+        .names
+        .iter()
+        .filter_map(|n| n.strip_suffix("_f (N)"))
+        .collect();
+    let mut head_touches = 0;
+    // Contact-force sensors: (group, pairs).
+    let sensor_groups: Vec<(&str, &[usize])> = system
+        .sensors
+        .iter()
+        .filter_map(|s| match &s.kind {
+            SensorKind::ContactForce { pairs } => Some((s.name.as_str(), pairs.as_slice())),
+            _ => None,
+        })
+        .collect();
+    for s in &recorded.snapshots {
+        for (i, p) in s.surfaces.iter().enumerate().filter(|(_, p)| p.touching) {
+            // A loaded group has a pair with this surface on one side.
+            let loaded = sensor_groups.iter().any(|(g, pairs)| {
+                force(g, s.time) > TOUCH_N
+                    && pairs.iter().any(|&k| {
+                        let pair = &system.contact.pairs[k];
+                        pair.a == i || pair.b == i
+                    })
+            });
+            assert!(
+                loaded,
+                "{} touches at {} s with no contact force on it",
+                p.name, s.time
+            );
+        }
+        let head = s
+            .surfaces
+            .iter()
+            .find(|p| p.name.contains("head_skin"))
+            .unwrap();
+        let head_force: f64 = groups
+            .iter()
+            .filter(|g| g.starts_with("head_"))
+            .map(|g| force(g, s.time))
+            .sum();
+        if head.touching {
+            assert!(
+                head_force > TOUCH_N,
+                "head touches at {} s without force",
+                s.time
+            );
+            head_touches += 1;
+        }
+        if head_force > 1000.0 {
+            assert!(
+                head.touching,
+                "{head_force} N on the head at {} s, not highlighted",
+                s.time
+            );
+        }
+    }
+    assert!(
+        head_touches >= 2,
+        "head touching in {head_touches} snapshots"
+    );
 }
 
 #[test]
-fn nothing_finite_to_draw_is_an_error_naming_the_file() {
+fn nothing_to_draw_is_an_error_naming_the_file() {
     let path = out("kinematics_empty.png");
-    let err = write_kinematics_png(&path, &[], "empty").unwrap_err();
+    let err = write_kinematics_png(&path, &[], "empty", &[]).unwrap_err();
     assert!(matches!(err, ReportError::Data { .. }));
     assert!(err.to_string().contains("kinematics_empty.png"), "{err}");
 }
 
 #[test]
-fn run_command_writes_kinematics_png_beside_the_channels() {
+fn run_command_writes_kinematics_png_and_report_html_beside_the_channels() {
     let dir = tempfile::tempdir().unwrap();
     let case = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("cases/examples/head_drop.toml");
     let status = std::process::Command::new(env!("CARGO_BIN_EXE_injury-sim"))
@@ -211,8 +334,7 @@ fn run_command_writes_kinematics_png_beside_the_channels() {
         .status()
         .unwrap();
     assert!(status.success());
-    assert_eq!(
-        decode(&dir.path().join("kinematics.png")).dimensions(),
-        KINEMATICS_SIZE
-    );
+    assert!(count(&decode(&dir.path().join("kinematics.png")), [92, 130, 180]) > 500);
+    let html = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
+    assert!(html.contains("id=\"animation-data\""));
 }

@@ -1,6 +1,7 @@
 //! Ready-made cases: commands that are sugar over case files (pedestrian,
 //! occupant) and standard test set-ups (the Part 572 certification tests).
 
+pub mod case_report;
 pub mod certification;
 pub mod occupant;
 pub mod occupant_report;

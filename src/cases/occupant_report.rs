@@ -1,15 +1,19 @@
-//! The files of an occupant report: summary.csv, the terminal table and the
-//! PNG plots (head with the HIC windows; chest and neck; femur against the
-//! Euro NCAP corridor; knee contacts and belt forces), and kinematics.png.
+//! The files of an occupant report: summary.csv, the terminal table, the
+//! plots (head with the HIC and 3 ms windows and a zoom; chest; neck forces,
+//! moment and Nij; femur against the Euro NCAP corridor; tibia index; knee
+//! contacts, belt forces by segment and payout), the kinematics filmstrip and
+//! report.html.
 
+use crate::cases::case_report::{write_case_report, CaseReport, Chart};
 use crate::cases::occupant::OccupantCase;
 use crate::cases::occupant_results::{evaluate, femur_corridor_kn, Results};
-use crate::cases::plots::{head_plot, times};
+use crate::cases::plots::{head_plots, sides, times};
 use crate::cases::results::Row;
 use crate::cases::run::run_case;
 use crate::criteria::femur::FMVSS208_FEMUR_LIMIT;
-use crate::report::{self, Plot, SummaryRow};
-use crate::signal::Signal;
+use crate::criteria::neck::{FMVSS208_NECK_COMPRESSION, FMVSS208_NECK_TENSION, HYBRID3_50M as NIJ};
+use crate::criteria::rating::{CHEST_DEFLECTION, FEMUR_COMPRESSION, TIBIA_INDEX};
+use crate::report::{self, Event, Plot, SummaryRow, TOUCH_N};
 use std::path::Path;
 
 /// What a finished occupant run hands back to the caller.
@@ -18,38 +22,41 @@ pub struct Report {
     pub results: Results,
 }
 
-fn sides(title: &str, y: &str, s: &[Signal; 2]) -> Plot {
-    let mut p = Plot::new(title, "time (s)", y);
-    for (side, sig) in ["left", "right"].iter().zip(s) {
-        p = p.series(side, &times(sig), &sig.values);
-    }
-    p
-}
+const SIDES: [&str; 2] = ["left", "right"];
 
-/// Writes head_acceleration.png, chest_neck.png, femur.png and restraint.png.
-pub fn write_plots(out: &Path, name: &str, r: &Results) -> Result<(), String> {
-    let e = |e: report::ReportError| e.to_string();
-    report::write_png(
-        &out.join("head_acceleration.png"),
-        &head_plot(name, &r.head_g, &r.hic15, &r.hic36),
-    )
-    .map_err(e)?;
-    let chest_neck = [
+/// The charts of an occupant report; `segments` names the belt segments.
+pub fn charts(name: &str, r: &Results, segments: &[(String, String)]) -> Vec<Chart> {
+    let chest = vec![
         Plot::new(
             "chest resultant acceleration (CFC 180)",
             "time (s)",
             "acceleration (g)",
         )
         .series("spine", &times(&r.chest_g), &r.chest_g.values)
-        .limit("60 g 3 ms, FMVSS 208", 60.0),
+        .limit("60 g cumulative 3 ms, FMVSS 208 S6.3", 60.0),
         Plot::new("chest deflection (CFC 180)", "time (s)", "deflection (mm)")
             .series(
                 "sternum to spine",
                 &times(&r.chest_deflection_mm),
                 &r.chest_deflection_mm.values,
             )
-            .limit("63 mm FMVSS 208", 63.0)
-            .limit("42 mm Euro NCAP lower limit", 42.0),
+            .limit("63 mm FMVSS 208 S6.4", 63.0)
+            .limit(
+                &format!(
+                    "{} mm Euro NCAP lower limit (0 pts)",
+                    CHEST_DEFLECTION.lower
+                ),
+                CHEST_DEFLECTION.lower,
+            )
+            .limit(
+                &format!(
+                    "{} mm Euro NCAP higher limit (4 pts)",
+                    CHEST_DEFLECTION.higher
+                ),
+                CHEST_DEFLECTION.higher,
+            ),
+    ];
+    let neck = vec![
         Plot::new("upper neck forces (CFC 600)", "time (s)", "force (kN)")
             .series(
                 "Fz (tension +)",
@@ -57,58 +64,229 @@ pub fn write_plots(out: &Path, name: &str, r: &Results) -> Result<(), String> {
                 &r.neck_kn[0].values,
             )
             .series("Fx (shear)", &times(&r.neck_kn[1]), &r.neck_kn[1].values)
-            .limit("4.17 kN tension, FMVSS 208", 4.17)
-            .limit("4.0 kN compression, FMVSS 208", -4.0),
+            .limit(
+                &format!(
+                    "{} kN tension, FMVSS 208 S6.6(c)",
+                    FMVSS208_NECK_TENSION / 1000.0
+                ),
+                FMVSS208_NECK_TENSION / 1000.0,
+            )
+            .limit(
+                &format!(
+                    "{} kN compression, FMVSS 208 S6.6(c)",
+                    FMVSS208_NECK_COMPRESSION / 1000.0
+                ),
+                -FMVSS208_NECK_COMPRESSION / 1000.0,
+            ),
+        Plot::new("upper neck moment My (CFC 600)", "time (s)", "moment (N·m)")
+            .series(
+                "My (flexion +)",
+                &times(&r.neck_my_nm),
+                &r.neck_my_nm.values,
+            )
+            .limit(
+                &format!("{} N·m flexion intercept, FMVSS 208 S6.6 Nij", NIJ.flexion),
+                NIJ.flexion,
+            )
+            .limit(
+                &format!(
+                    "−{} N·m extension intercept, FMVSS 208 S6.6 Nij",
+                    NIJ.extension
+                ),
+                -NIJ.extension,
+            ),
+        Plot::new("neck injury criterion Nij", "time (s)", "Nij")
+            .series("Nij (mode at each instant)", &times(&r.nij), &r.nij.values)
+            .limit("1.0 FMVSS 208 S6.6(a)", 1.0),
     ];
-    report::write_grid_png(&out.join("chest_neck.png"), &chest_neck, 1).map_err(e)?;
-    let corridor = femur_corridor_kn();
-    let (cx, cy): (Vec<f64>, Vec<f64>) = corridor.into_iter().unzip();
+    let (cx, cy): (Vec<f64>, Vec<f64>) = femur_corridor_kn().into_iter().unzip();
     let mut duration = Plot::new(
         "femur compression held for a cumulative duration vs the Euro NCAP corridor",
         "cumulative exceedance duration (ms)",
         "force (kN)",
     )
-    .series("Euro NCAP lower performance limit", &cx, &cy);
-    for (side, c) in ["left", "right"].iter().zip(&r.femur_duration_curves) {
+    .series("Euro NCAP lower performance limit (corridor)", &cx, &cy);
+    for (side, c) in SIDES.iter().zip(&r.femur_duration_curves) {
         let (x, y): (Vec<f64>, Vec<f64>) = c.iter().copied().unzip();
         duration = duration.series(side, &x, &y);
     }
-    let femur = [
+    let mut ti = Plot::new("tibia index (CFC 600)", "time (s)", "tibia index");
+    for (label, s) in &r.tibia_index {
+        ti = ti.series(label, &times(s), &s.values);
+    }
+    let legs = vec![
         sides(
             "femur axial compression (CFC 600)",
             "force (kN)",
+            &SIDES,
             &r.femur_kn,
         )
-        .limit("10 kN FMVSS 208", FMVSS208_FEMUR_LIMIT / 1000.0)
-        .limit("3.8 kN Euro NCAP higher limit", 3.8),
+        .limit(
+            &format!("{:.2} kN FMVSS 208 S6.5", FMVSS208_FEMUR_LIMIT / 1000.0),
+            FMVSS208_FEMUR_LIMIT / 1000.0,
+        )
+        .limit(
+            &format!(
+                "{} kN Euro NCAP higher limit",
+                FEMUR_COMPRESSION.higher / 1000.0
+            ),
+            FEMUR_COMPRESSION.higher / 1000.0,
+        ),
         duration,
+        ti.limit(
+            &format!("{} UN R94 / Euro NCAP lower limit", TIBIA_INDEX.lower),
+            TIBIA_INDEX.lower,
+        )
+        .limit(
+            &format!("{} Euro NCAP higher limit", TIBIA_INDEX.higher),
+            TIBIA_INDEX.higher,
+        ),
+        sides(
+            "knee contact force with the interior",
+            "force (kN)",
+            &SIDES,
+            &r.knee_kn,
+        ),
     ];
-    report::write_grid_png(&out.join("femur.png"), &femur, 1).map_err(e)?;
-    let mut restraint = vec![sides(
-        "knee contact force with the interior",
-        "force (kN)",
-        &r.knee_kn,
-    )];
+    let mut charts = vec![
+        Chart {
+            file: "head_acceleration.png",
+            caption: "Head resultant acceleration with the HIC15, HIC36 and 3 ms windows, and a zoom on them".into(),
+            plots: head_plots(name, &r.head_g, &r.hic15, &r.hic36, None),
+            columns: 1,
+        },
+        Chart {
+            file: "chest.png",
+            caption: "Chest acceleration and deflection with the FMVSS 208 and Euro NCAP limits".into(),
+            plots: chest,
+            columns: 2,
+        },
+        Chart {
+            file: "neck.png",
+            caption: "Upper neck forces, moment and Nij".into(),
+            plots: neck,
+            columns: 3,
+        },
+        Chart {
+            file: "legs.png",
+            caption: "Femur compression and its Euro NCAP corridor, tibia index, knee contact".into(),
+            plots: legs,
+            columns: 2,
+        },
+    ];
     if !r.belt_kn.is_empty() {
         let mut belts = Plot::new("belt segment forces", "time (s)", "force (kN)");
-        for (label, f) in &r.belt_kn {
-            belts = belts.series(label, &times(f), &f.values);
+        for (channel, f) in &r.belt_kn {
+            let label = segments
+                .iter()
+                .find(|s| &s.0 == channel)
+                .map_or(channel.clone(), |s| {
+                    format!(
+                        "{} ({})",
+                        s.1,
+                        &channel[channel.rfind("_seg").map_or(0, |k| k + 1)..]
+                    )
+                });
+            belts = belts.series(&label, &times(f), &f.values);
         }
-        restraint.push(belts);
+        let mut payout = Plot::new("retractor payout", "time (s)", "webbing paid out (mm)");
+        for (name, p) in &r.payout_mm {
+            payout = payout.series(name, &times(p), &p.values);
+        }
+        let mut plots = vec![belts];
+        if !r.payout_mm.is_empty() {
+            plots.push(payout);
+        }
+        charts.push(Chart {
+            file: "restraint.png",
+            caption: "Belt forces by segment (from → to) and retractor payout".into(),
+            plots,
+            columns: 2,
+        });
     }
-    report::write_grid_png(&out.join("restraint.png"), &restraint, 1).map_err(e)
+    charts
+}
+
+/// Key instants: belt lock (first payout held), first knee contact, head
+/// 3 ms peak. Belt lock is the end of payout growth: the first sample after
+/// which the payout stays within 0.5 mm of its final value.
+pub fn events(r: &Results) -> Vec<Event> {
+    let mut out = Vec::new();
+    for (name, p) in &r.payout_mm {
+        if let Some(&last) = p.values.last() {
+            let k = p.values.iter().rposition(|v| (v - last).abs() > 0.5);
+            if let Some(k) = k.filter(|&k| k + 1 < p.len()) {
+                out.push((format!("{name} payout ends"), p.time(k + 1)));
+            }
+        }
+    }
+    let knee = r
+        .knee_kn
+        .iter()
+        .filter_map(|s| {
+            s.values
+                .iter()
+                .position(|&v| v * 1000.0 > TOUCH_N)
+                .map(|k| s.time(k))
+        })
+        .min_by(f64::total_cmp);
+    if let Some(t) = knee {
+        out.push(("knee contact".into(), t));
+    }
+    out.push(("HIC15 window start".into(), r.hic15.t1));
+    out.sort_by(|a, b| a.1.total_cmp(&b.1));
+    out
+}
+
+/// The case in words.
+fn facts(case: &OccupantCase) -> Vec<(String, String)> {
+    let padding = match case.padding.is_empty() {
+        true => "none".to_string(),
+        false => case
+            .padding
+            .iter()
+            .map(|p| format!("{} ×{} {:.0} mm", p.surface, p.scale, p.thickness_m * 1e3))
+            .collect::<Vec<_>>()
+            .join(", "),
+    };
+    vec![
+        (
+            "case".into(),
+            "Hybrid III 50th male occupant of the three-wheeler in a frontal rigid-wall impact"
+                .into(),
+        ),
+        ("impact speed".into(), format!("{} km/h", case.speed_kmh)),
+        ("seat".into(), format!("{:?}", case.seat).to_lowercase()),
+        ("belt".into(), format!("{:?}", case.belt).to_lowercase()),
+        (
+            "crash pulse".into(),
+            format!("{:?}", case.pulse).chars().take(160).collect(),
+        ),
+        ("padding".into(), padding),
+        ("simulated time".into(), format!("{} s", case.duration_s)),
+    ]
 }
 
 /// Runs `case` (data files under `root`) and writes the report folder `out`:
-/// case.toml, channels.csv, summary.csv, the plots and kinematics.png. A run
-/// that fails part-way still writes the channels it computed.
+/// case.toml, channels.csv, summary.csv, the plots, kinematics.png and
+/// report.html. A run that fails part-way still writes the channels it
+/// computed.
 pub fn run_and_report(case: &OccupantCase, root: &Path, out: &Path) -> Result<Report, String> {
-    let title = format!("{}: kinematics (vehicle frame)", case.name());
-    let channels = run_case(&case.to_toml(&root.to_string_lossy()), out, Some(&title))?;
-    let results = evaluate(&channels)?;
+    let recorded = run_case(&case.to_toml(&root.to_string_lossy()), out)?;
+    let results = evaluate(&recorded.channels)?;
     let rows: Vec<SummaryRow> = results.rows.iter().map(Row::summary).collect();
     report::write_summary_csv(&out.join("summary.csv"), &rows).map_err(|e| e.to_string())?;
-    write_plots(out, &case.name(), &results)?;
+    write_case_report(
+        out,
+        CaseReport {
+            title: format!("{} (vehicle frame)", case.name()),
+            facts: facts(case),
+            rows: &rows,
+            charts: charts(&case.name(), &results, &recorded.belt_segments),
+            recorded: &recorded,
+            events: events(&results),
+        },
+    )?;
     Ok(Report { rows, results })
 }
 

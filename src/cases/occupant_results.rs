@@ -9,11 +9,11 @@ use crate::criteria::exceedance::{level_held_for, DurationMode};
 use crate::criteria::femur::{euro_ncap_corridor, femur, FMVSS208_FEMUR_LIMIT};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
 use crate::criteria::neck::{
-    neck_axial_peaks, nij, FMVSS208_NECK_COMPRESSION, FMVSS208_NECK_TENSION,
+    neck_axial_peaks, nij, nij_series, FMVSS208_NECK_COMPRESSION, FMVSS208_NECK_TENSION,
     HYBRID3_50M as NIJ_HYBRID3_50M, HYBRID3_CONDYLE_OFFSET,
 };
 use crate::criteria::rating::{self, Band, PerformanceLimits};
-use crate::criteria::tibia::{tibia_index, HYBRID3_50M};
+use crate::criteria::tibia::{tibia_index_series, HYBRID3_50M};
 use crate::criteria::{clip, hic, Hic};
 use crate::signal::{Cfc, Signal};
 use crate::simulate::Channels;
@@ -40,14 +40,21 @@ pub struct Results {
     pub chest_deflection_mm: Signal,
     /// Upper-neck Fz (tension positive) and Fx, CFC 600, kN.
     pub neck_kn: [Signal; 2],
+    /// Upper-neck My, CFC 600, N·m, and Nij(t).
+    pub neck_my_nm: Signal,
+    pub nij: Signal,
     /// Femur axial compression [left, right], CFC 600, kN (positive).
     pub femur_kn: [Signal; 2],
     /// Femur force–duration curves [left, right]: (duration ms, force kN held that long).
     pub femur_duration_curves: [Vec<(f64, f64)>; 2],
     /// Knee contact force with the interior [left, right], kN.
     pub knee_kn: [Signal; 2],
-    /// Belt segment forces: (segment label, kN).
+    /// Belt segment forces: (segment channel name, kN).
     pub belt_kn: Vec<(String, Signal)>,
+    /// Retractor payout of each belt: (belt sensor name, mm).
+    pub payout_mm: Vec<(String, Signal)>,
+    /// Tibia index per load cell: ("left upper", TI(t)), …
+    pub tibia_index: Vec<(String, Signal)>,
     /// Largest forward (vehicle x) travel of the head CG from its start, m.
     pub head_excursion_m: f64,
 }
@@ -164,6 +171,9 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         (FMVSS208_NECK_COMPRESSION / 1000.0, "FMVSS 208 S6.6(c)"),
     ));
     let neck_kn = [fz.map(|v| v / 1000.0), fx.map(|v| v / 1000.0)];
+    let nij_t =
+        nij_series(&fx, &fz, &my, NIJ_HYBRID3_50M, HYBRID3_CONDYLE_OFFSET).map_err(err("Nij"))?;
+    let mut tibia_index = Vec::new();
 
     let mut femur_kn = Vec::new();
     let mut curves = Vec::new();
@@ -217,11 +227,13 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         knee_kn.push(knee.map(|v| v / 1000.0));
         for cell in ["upper", "lower"] {
             let c = |a: &str| t.filtered(&format!("tibia_{cell}_{s}_{a}"), Cfc::C600);
-            let ti = tibia_index(&c("mx")?, &c("my")?, &c("fz")?, HYBRID3_50M, false)
+            let ti = tibia_index_series(&c("mx")?, &c("my")?, &c("fz")?, HYBRID3_50M, false)
                 .map_err(err("tibia index"))?;
+            let ti_peak = peak(&ti, |v| v);
+            tibia_index.push((format!("{side} {cell}"), ti));
             rows.push(scored(
                 &format!("tibia index {cell} {side}"),
-                (ti.value, ti.time),
+                ti_peak,
                 "",
                 (1.3, "UN R94; Euro NCAP 0.4/1.3"),
                 &rating::TIBIA_INDEX,
@@ -248,6 +260,17 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         ));
         belt_kn.push((name.to_string(), f));
     }
+    let payout_mm = channels
+        .names
+        .iter()
+        .filter_map(|n| n.strip_suffix("_payout (m)"))
+        .map(|n| {
+            Ok((
+                n.to_string(),
+                t.signal(&format!("{n}_payout"))?.map(|v| v * 1000.0),
+            ))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
 
     let x = t.signal("head_cg_x")?;
     let (head_excursion_m, at) = peak(&x, |v| v - x.values[0]);
@@ -266,10 +289,14 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         chest_g,
         chest_deflection_mm,
         neck_kn,
+        neck_my_nm: my,
+        nij: nij_t,
         femur_kn: femur_kn.try_into().expect("two sides"),
         femur_duration_curves: curves.try_into().expect("two sides"),
         knee_kn: knee_kn.try_into().expect("two sides"),
         belt_kn,
+        payout_mm,
+        tibia_index,
         head_excursion_m,
     })
 }

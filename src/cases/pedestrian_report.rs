@@ -1,13 +1,15 @@
-//! The files of a pedestrian report: summary.csv, the terminal table and the
-//! PNG plots (head acceleration with the HIC windows, leg forces, knee).
+//! The files of a pedestrian report: summary.csv, the terminal table, the
+//! plots (head acceleration with the HIC and 3 ms windows and a zoom on the
+//! head impact; femur, tibia and tibia index; knee; pelvis), the kinematics
+//! filmstrip and report.html.
 
+use crate::cases::case_report::{write_case_report, CaseReport, Chart};
 use crate::cases::pedestrian::{PedestrianCase, G};
 use crate::cases::pedestrian_results::{evaluate, Results};
-use crate::cases::plots::{head_plot, times};
+use crate::cases::plots::{head_plots, sides, times};
 use crate::cases::results::Row;
 use crate::cases::run::run_case;
-use crate::report::{self, Plot, SummaryRow};
-use crate::signal::Signal;
+use crate::report::{Event, Plot, SummaryRow};
 use std::path::Path;
 
 /// Summary rows: every criterion (limit source in the note), then the first
@@ -24,54 +26,110 @@ pub fn summary_rows(r: &Results) -> Vec<SummaryRow> {
     rows
 }
 
-fn pair(title: &str, y: &str, s: &[Signal], limit: Option<(&str, f64)>) -> Plot {
-    let mut p = Plot::new(title, "time (s)", y);
-    for (side, sig) in ["left (struck)", "right"].iter().zip(s) {
-        p = p.series(side, &times(sig), &sig.values);
-    }
-    match limit {
-        Some((label, v)) => p.limit(label, v),
-        None => p,
-    }
-}
-
-/// Writes head_acceleration.png, leg_forces.png and knee.png into `out`.
-pub fn write_plots(out: &Path, name: &str, r: &Results) -> Result<(), String> {
-    let e = |e: report::ReportError| e.to_string();
-    let head = head_plot(name, &r.head_g, &r.hic15, &r.hic36);
-    report::write_png(&out.join("head_acceleration.png"), &head).map_err(e)?;
-    let legs = [
-        pair(
+/// The charts of a pedestrian report.
+pub fn charts(name: &str, r: &Results) -> Vec<Chart> {
+    let struck = r
+        .events
+        .iter()
+        .find(|e| e.0.starts_with("head_"))
+        .map(|e| (e.0["head_".len()..].to_string(), e.1));
+    let side_labels = ["left (struck)", "right"];
+    let legs = vec![
+        sides(
+            "femur bending moment (CFC 600)",
+            "moment (N·m)",
+            &side_labels,
+            &r.femur_moment_nm,
+        )
+        .limit("382 N·m femur lateral failure (Kerrigan 2003)", 382.0),
+        sides(
             "femur resultant force (CFC 600)",
             "force (kN)",
+            &side_labels,
             &r.femur_kn,
-            Some(("10 kN FMVSS 208 (reference)", 10.0)),
-        ),
-        pair(
+        )
+        .limit("10 kN FMVSS 208 S6.5 (occupant reference)", 10.0),
+        {
+            let mut p = Plot::new("tibia index (CFC 600)", "time (s)", "tibia index");
+            for (label, ti) in &r.tibia_index {
+                p = p.series(label, &times(ti), &ti.values);
+            }
+            p.limit("1.3 UN R94 tibia index", 1.3)
+        },
+        sides(
             "upper tibia lateral force (CFC 600)",
             "force (kN)",
+            &side_labels,
             &r.tibia_lateral_kn,
-            Some(("8 kN tibia compression limit (reference)", 8.0)),
         ),
     ];
-    report::write_grid_png(&out.join("leg_forces.png"), &legs, 1).map_err(e)?;
-    let knee = [
-        pair(
+    let knee = vec![
+        sides(
             "knee lateral bending (CFC 180)",
             "angle (deg)",
+            &side_labels,
             &r.knee_bending_deg,
-            Some(("±15 deg EEVC legform", 15.0)),
         )
+        .limit("±15° EEVC WG17 legform", 15.0)
         .limit("", -15.0),
-        pair(
+        sides(
             "knee lateral shear (CFC 180)",
             "shear (mm)",
+            &side_labels,
             &r.knee_shear_mm,
-            Some(("±6 mm EEVC legform", 6.0)),
         )
+        .limit("±6 mm EEVC WG17 legform", 6.0)
         .limit("", -6.0),
     ];
-    report::write_grid_png(&out.join("knee.png"), &knee, 1).map_err(e)
+    let pelvis = vec![Plot::new(
+        "pelvis contact force, resultant of all vehicle contacts",
+        "time (s)",
+        "force (kN)",
+    )
+    .series("pelvis", &times(&r.pelvis_kn), &r.pelvis_kn.values)
+    .limit("5 kN Euro NCAP upper legform (higher limit)", 5.0)];
+    vec![
+        Chart {
+            file: "head_acceleration.png",
+            caption: "Head resultant acceleration with the HIC15, HIC36 and 3 ms windows, and a zoom on the head impact".into(),
+            plots: head_plots(name, &r.head_g, &r.hic15, &r.hic36, struck),
+            columns: 1,
+        },
+        Chart {
+            file: "leg_forces.png",
+            caption: "Femur bending moment and force, tibia index, tibia lateral force".into(),
+            plots: legs,
+            columns: 2,
+        },
+        Chart {
+            file: "knee.png",
+            caption: "Knee lateral bending and shear against the legform limits".into(),
+            plots: knee,
+            columns: 2,
+        },
+        Chart {
+            file: "pelvis.png",
+            caption: "Pelvis contact force".into(),
+            plots: pelvis,
+            columns: 1,
+        },
+    ]
+}
+
+/// Key instants: first vehicle contact, pelvis contact, head impact.
+pub fn events(r: &Results) -> Vec<Event> {
+    let first = |prefix: &str| r.events.iter().find(|e| e.0.starts_with(prefix));
+    let mut out = Vec::new();
+    if let Some(e) = r.events.first() {
+        out.push((format!("first contact ({})", e.0), e.1));
+    }
+    if let Some(e) = first("pelvis_") {
+        out.push(("pelvis contact".into(), e.1));
+    }
+    if let Some(e) = first("head_") {
+        out.push((format!("head impact ({})", &e.0["head_".len()..]), e.1));
+    }
+    out
 }
 
 /// What a finished pedestrian run hands back to the caller.
@@ -90,15 +148,62 @@ pub fn evaluate_case(
     evaluate(channels, |t| (v0 - a * t).max(0.0))
 }
 
+/// The case in words.
+fn facts(case: &PedestrianCase) -> Vec<(String, String)> {
+    let padding = match case.padding.is_empty() {
+        true => "none".to_string(),
+        false => case
+            .padding
+            .iter()
+            .map(|p| format!("{} ×{} {:.0} mm", p.surface, p.scale, p.thickness_m * 1e3))
+            .collect::<Vec<_>>()
+            .join(", "),
+    };
+    vec![
+        (
+            "case".into(),
+            "three-wheeler front striking a standing 50th-percentile male pedestrian".into(),
+        ),
+        ("vehicle speed".into(), format!("{} km/h", case.speed_kmh)),
+        (
+            "offset".into(),
+            format!(
+                "{} m from the vehicle centreline (positive: vehicle's left)",
+                case.offset_m
+            ),
+        ),
+        (
+            "struck side".into(),
+            format!("{:?}", case.side).to_lowercase(),
+        ),
+        ("braking".into(), format!("{} g", case.braking_g)),
+        ("padding".into(), padding),
+        (
+            "simulated time".into(),
+            format!("up to {} s", case.duration_s),
+        ),
+    ]
+}
+
 /// Runs `case` (its shared include at `common`) and writes the report folder
-/// `out`: case.toml, channels.csv, summary.csv, the plots and kinematics.png.
-/// A run that fails part-way still writes the channels it computed.
+/// `out`: case.toml, channels.csv, summary.csv, the plots, kinematics.png
+/// and report.html. A run that fails part-way still writes the channels it
+/// computed.
 pub fn run_and_report(case: &PedestrianCase, common: &Path, out: &Path) -> Result<Report, String> {
-    let title = format!("{}: kinematics", case.name());
-    let channels = run_case(&case.to_toml(&common.to_string_lossy()), out, Some(&title))?;
-    let results = evaluate_case(case, &channels)?;
+    let recorded = run_case(&case.to_toml(&common.to_string_lossy()), out)?;
+    let results = evaluate_case(case, &recorded.channels)?;
     let rows = summary_rows(&results);
-    report::write_summary_csv(&out.join("summary.csv"), &rows).map_err(|e| e.to_string())?;
-    write_plots(out, &case.name(), &results)?;
+    crate::report::write_summary_csv(&out.join("summary.csv"), &rows).map_err(|e| e.to_string())?;
+    write_case_report(
+        out,
+        CaseReport {
+            title: case.name(),
+            facts: facts(case),
+            rows: &rows,
+            charts: charts(&case.name(), &results),
+            recorded: &recorded,
+            events: events(&results),
+        },
+    )?;
     Ok(Report { rows, results })
 }

@@ -4,16 +4,13 @@
 //! dummy-and-pedestrian-data.md §3.5, KERRIGAN-2003 and LLMS).
 
 use super::pedestrian::G;
-use super::results::{force, peak, rated, Row, Table};
+use super::results::{first_contacts, force, peak, rated, Row, Table};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
 use crate::criteria::rating::Band;
-use crate::criteria::tibia::{tibia_index, HYBRID3_50M};
+use crate::criteria::tibia::{tibia_index_series, HYBRID3_50M};
 use crate::criteria::{hic, Hic};
 use crate::signal::{Cfc, Signal};
 use crate::simulate::Channels;
-
-/// Contact force above which a contact counts as touching, N.
-pub const TOUCH_N: f64 = 10.0;
 
 /// First touch of one `[[contact]]` group: (group name, time s).
 pub type Event = (String, f64);
@@ -29,11 +26,17 @@ pub struct Results {
     pub hic15: Hic,
     pub hic36: Hic,
     /// Time histories for the plots, [left, right]: femur resultant force
-    /// (kN), upper tibia lateral force (kN), knee bending (deg) and shear (mm).
+    /// (kN) and bending moment (N·m), upper tibia lateral force (kN), knee
+    /// bending (deg) and shear (mm).
     pub femur_kn: Vec<Signal>,
+    pub femur_moment_nm: Vec<Signal>,
     pub tibia_lateral_kn: Vec<Signal>,
     pub knee_bending_deg: Vec<Signal>,
     pub knee_shear_mm: Vec<Signal>,
+    /// Tibia index per load cell: ("upper left", TI(t)), …
+    pub tibia_index: Vec<(String, Signal)>,
+    /// Resultant of the pelvis contact forces, kN.
+    pub pelvis_kn: Signal,
 }
 
 /// Computes the results; `vehicle_speed(t)` is the vehicle's x velocity, m/s.
@@ -47,14 +50,7 @@ pub fn evaluate(
         .map_err(|e| e.to_string())?;
     let hic15 = hic(&head_g, HIC15_WINDOW).map_err(|e| format!("HIC15: {e}"))?;
     let hic36 = hic(&head_g, HIC36_WINDOW).map_err(|e| format!("HIC36: {e}"))?;
-    let mut events = Vec::new();
-    for name in t.groups().into_iter().filter(|n| !n.ends_with("_road")) {
-        let f = t.signal(&format!("{name}_f"))?;
-        if let Some(k) = f.values.iter().position(|&v| v > TOUCH_N) {
-            events.push((name, f.time(k)));
-        }
-    }
-    events.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let events = first_contacts(channels, |n| !n.ends_with("_road"))?;
     let band = Band::headform(hic15.value);
     let mut rows = vec![
         Row {
@@ -91,6 +87,7 @@ pub fn evaluate(
     rows.push(head_impact(&t, &events, &vehicle_speed)?);
     let (mut femur_kn, mut tibia_lateral_kn, mut knee_bending_deg, mut knee_shear_mm) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut femur_moment_nm, mut tibia_index) = (Vec::new(), Vec::new());
     for side in ["left", "right"] {
         let femur_m = Signal::resultant(&[
             t.filtered(&format!("femur_{side}_mx"), Cfc::C600)?,
@@ -108,6 +105,7 @@ pub fn evaluate(
                 "FMVSS 208 axial femur limit, a reference only (injury-criteria.md §7.1)",
             ),
         ));
+        femur_moment_nm.push(femur_m.clone());
         rows.push(rated(
             format!("femur bending moment {side}"),
             peak(&femur_m, |v| v),
@@ -141,10 +139,13 @@ pub fn evaluate(
                 "kN",
                 (8.0, "impact (shear) load; no lateral limit in the references, shown against the compression limit (injury-criteria.md §9)"),
             ));
-            let ti = tibia_index(&mx, &my, &fz, HYBRID3_50M, false).map_err(|e| e.to_string())?;
+            let ti =
+                tibia_index_series(&mx, &my, &fz, HYBRID3_50M, false).map_err(|e| e.to_string())?;
+            let ti_peak = peak(&ti, |v| v);
+            tibia_index.push((format!("{side} {cell}"), ti));
             rows.push(rated(
                 format!("tibia index {cell} {side}"),
-                (ti.value, ti.time),
+                ti_peak,
                 "",
                 (
                     1.3,
@@ -195,6 +196,9 @@ pub fn evaluate(
         tibia_lateral_kn,
         knee_bending_deg,
         knee_shear_mm,
+        femur_moment_nm,
+        tibia_index,
+        pelvis_kn: pelvis.map(|v| v / 1000.0),
     })
 }
 

@@ -73,6 +73,24 @@ impl Table<'_> {
     }
 }
 
+/// First touch (force above [`crate::report::TOUCH_N`]) of every contact
+/// group whose name passes `keep`, in time order: (group, time s).
+pub fn first_contacts(
+    channels: &Channels,
+    keep: impl Fn(&str) -> bool,
+) -> Result<Vec<(String, f64)>, String> {
+    let t = Table(channels);
+    let mut events = Vec::new();
+    for name in t.groups().into_iter().filter(|n| keep(n)) {
+        let f = t.signal(&format!("{name}_f"))?;
+        if let Some(k) = f.values.iter().position(|&v| v > crate::report::TOUCH_N) {
+            events.push((name, f.time(k)));
+        }
+    }
+    events.sort_by(|a, b| a.1.total_cmp(&b.1));
+    Ok(events)
+}
+
 /// Largest f(value) of `s` and its time: (value, t).
 pub fn peak(s: &Signal, f: impl Fn(f64) -> f64) -> (f64, f64) {
     s.values

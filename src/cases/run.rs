@@ -1,8 +1,8 @@
 //! Running a generated case file into a report folder: write case.toml,
-//! load, assemble, run, write channels.csv and (optionally) kinematics.png.
+//! load, assemble, run (recording kinematics snapshots), write channels.csv.
 //! A run that fails part-way still writes the channels it computed.
 
-use crate::report;
+use crate::report::{self, Scene, Snapshot, SnapshotRecorder, SNAPSHOT_INTERVAL};
 use crate::simulate::Channels;
 use crate::{assemble, model, simulate};
 use std::path::Path;
@@ -24,37 +24,71 @@ pub fn simulate_case(case_toml: &str, out: &Path) -> Result<Channels, String> {
     simulate::run(&assemble_case(case_toml, out)?).map_err(|f| f.to_string())
 }
 
-/// Writes `case_toml` as `out/case.toml`, runs it and writes
-/// `out/channels.csv`; with `kinematics_title`, also `out/kinematics.png`
-/// (snapshots every 20 ms). Returns the channels.
-pub fn run_case(
-    case_toml: &str,
-    out: &Path,
-    kinematics_title: Option<&str>,
-) -> Result<Channels, String> {
-    let case_path = out.join("case.toml");
-    let system = assemble_case(case_toml, out)?;
-    let mut recorder = report::SnapshotRecorder::new(&system.contact, report::SNAPSHOT_INTERVAL);
+/// A finished run: its channels and its kinematics snapshots (every
+/// [`SNAPSHOT_INTERVAL`], touching surfaces marked).
+pub struct Recorded {
+    pub channels: Channels,
+    pub snapshots: Vec<Snapshot>,
+    /// The case's time step, s.
+    pub time_step: f64,
+    /// Each belt segment's force channel (without unit) and what it spans,
+    /// e.g. ("driver_belt_seg1", "anchor → pelvis").
+    pub belt_segments: Vec<(String, String)>,
+}
+
+/// Names the segments of every belt sensor by the frames their ends are on.
+fn belt_segments(system: &assemble::System) -> Vec<(String, String)> {
+    use crate::contact::set::Frame;
+    let frame_name = |f: Frame| match f {
+        Frame::Body(b) => system.model.bodies[b].name.clone(),
+        _ => "anchor".to_string(),
+    };
+    let mut out = Vec::new();
+    for s in &system.sensors {
+        if let crate::sensors::SensorKind::Belt { belt, .. } = s.kind {
+            let points = &system.belts[belt].points;
+            for (k, w) in points.windows(2).enumerate() {
+                let label = format!("{} → {}", frame_name(w[0].frame), frame_name(w[1].frame));
+                out.push((format!("{}_seg{}", s.name, k + 1), label));
+            }
+        }
+    }
+    out
+}
+
+/// Runs `system`, recording snapshots, and writes `channels.csv` into
+/// `out`; `case` names the case file in errors.
+pub fn record(system: &assemble::System, case: &Path, out: &Path) -> Result<Recorded, String> {
+    let mut recorder = SnapshotRecorder::new(Scene::of(system), SNAPSHOT_INTERVAL);
     let channels_path = out.join("channels.csv");
     let write_channels = |c: &Channels| {
         report::write_channels(&channels_path, c)
             .map_err(|e| format!("{}: cannot write: {e}", channels_path.display()))
     };
-    let channels = match simulate::run_with(&system, &mut recorder) {
+    let channels = match simulate::run_with(system, &mut recorder) {
         Ok(c) => c,
         Err(failure) => {
             write_channels(&failure.channels)?;
             return Err(format!(
                 "{}: {failure}; the channels up to then are in {}",
-                case_path.display(),
+                case.display(),
                 channels_path.display()
             ));
         }
     };
     write_channels(&channels)?;
-    if let Some(title) = kinematics_title {
-        report::write_kinematics_png(&out.join("kinematics.png"), recorder.snapshots(), title)
-            .map_err(|e| e.to_string())?;
-    }
-    Ok(channels)
+    let snapshots = recorder.finish(&channels);
+    Ok(Recorded {
+        channels,
+        snapshots,
+        time_step: system.run.time_step,
+        belt_segments: belt_segments(system),
+    })
+}
+
+/// Writes `case_toml` as `out/case.toml`, runs it and writes
+/// `out/channels.csv`. Returns the channels and snapshots.
+pub fn run_case(case_toml: &str, out: &Path) -> Result<Recorded, String> {
+    let system = assemble_case(case_toml, out)?;
+    record(&system, &out.join("case.toml"), out)
 }

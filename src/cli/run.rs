@@ -1,7 +1,11 @@
-//! `injury-sim run CASE.toml [--out DIR]`: run a case file, write its channels.
+//! `injury-sim run CASE.toml [--out DIR]`: run a case file, write its
+//! channels, the kinematics filmstrip and report.html.
 
 use clap::Args as ClapArgs;
-use injury_sim::{assemble, model, report, simulate};
+use injury_sim::cases::case_report::{write_case_report, CaseReport};
+use injury_sim::cases::results::first_contacts;
+use injury_sim::cases::run::record;
+use injury_sim::{assemble, model};
 use std::path::PathBuf;
 
 /// Arguments of `injury-sim run`.
@@ -14,9 +18,10 @@ pub struct Args {
     out: Option<PathBuf>,
 }
 
-/// Runs the case and writes `channels.csv` and `kinematics.png` (outlines
-/// every 20 ms); a run that fails part-way still writes what it computed
-/// before reporting the error.
+/// Runs the case and writes `channels.csv`, `kinematics.png` (a filmstrip
+/// with the first touch of each contact group) and `report.html`; a run
+/// that fails part-way still writes the channels it computed before
+/// reporting the error.
 pub fn execute(args: Args) -> Result<(), String> {
     let case = model::load_case(&args.case).map_err(|e| e.to_string())?;
     let system = assemble::assemble(&case).map_err(|e| e.to_string())?;
@@ -28,37 +33,40 @@ pub fn execute(args: Args) -> Result<(), String> {
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("reports").join(&stem));
+    let recorded = record(&system, &args.case, &out)?;
     let path = out.join("channels.csv");
-    let mut recorder = report::SnapshotRecorder::new(&system.contact, report::SNAPSHOT_INTERVAL);
-    let result = simulate::run_with(&system, &mut recorder);
-    let channels = match &result {
-        Ok(c) => c,
-        Err(failure) => &failure.channels,
-    };
-    report::write_channels(&path, channels)
-        .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
     println!(
         "wrote {} ({} samples, {} channels)",
         path.display(),
-        channels.rows.len(),
-        channels.names.len() - 1
+        recorded.channels.rows.len(),
+        recorded.channels.names.len() - 1
     );
-    // Nothing to draw without surfaces, or when the run failed before its first sample.
-    let drawn = match system.contact.surfaces.is_empty() || recorder.snapshots().is_empty() {
-        true => Ok(()),
-        false => {
-            let kinematics = out.join("kinematics.png");
-            let title = format!("{stem}: kinematics");
-            report::write_kinematics_png(&kinematics, recorder.snapshots(), &title)
-                .map(|()| println!("wrote {}", kinematics.display()))
-        }
-    };
-    result.map_err(|failure| {
-        format!(
-            "{}: {failure}; the channels up to then are in {}",
-            args.case.display(),
-            path.display()
-        )
-    })?;
-    drawn.map_err(|e| e.to_string())
+    // Nothing to draw without surfaces.
+    if system.contact.surfaces.is_empty() {
+        return Ok(());
+    }
+    let events = first_contacts(&recorded.channels, |_| true)?
+        .into_iter()
+        .map(|(group, t)| (format!("{group} touches"), t))
+        .collect();
+    let facts = vec![
+        ("case file".into(), args.case.display().to_string()),
+        (
+            "simulated time".into(),
+            format!("{} s", system.run.end_time),
+        ),
+    ];
+    write_case_report(
+        &out,
+        CaseReport {
+            title: stem,
+            facts,
+            rows: &[],
+            charts: Vec::new(),
+            recorded: &recorded,
+            events,
+        },
+    )?;
+    println!("wrote {}", out.join("report.html").display());
+    Ok(())
 }

@@ -89,14 +89,7 @@ pub fn nij(
         mode_peaks: [0.0; 4],
     };
     for k in 0..fz.len() {
-        let (f, m) = (fz.values[k], my.values[k] - d * fx.values[k]);
-        let (mode, fc, mc) = match (f >= 0.0, m >= 0.0) {
-            (true, false) => (NijMode::TensionExtension, c.tension, c.extension),
-            (true, true) => (NijMode::TensionFlexion, c.tension, c.flexion),
-            (false, false) => (NijMode::CompressionExtension, c.compression, c.extension),
-            (false, true) => (NijMode::CompressionFlexion, c.compression, c.flexion),
-        };
-        let value = f.abs() / fc + m.abs() / mc;
+        let (mode, value) = nij_at(fx.values[k], fz.values[k], my.values[k], c, d);
         let slot = &mut best.mode_peaks[mode as usize];
         *slot = slot.max(value);
         if value > best.value {
@@ -104,6 +97,37 @@ pub fn nij(
         }
     }
     Ok(best)
+}
+
+/// Nij(t) of each sample (the mode that applies at that instant).
+pub fn nij_series(
+    fx: &Signal,
+    fz: &Signal,
+    my: &Signal,
+    c: NijCritical,
+    d: f64,
+) -> Result<Signal, CriteriaError> {
+    check_same_grid("Nij (Fx, Fz, My)", &[fx, fz, my])?;
+    for s in [fx, fz, my] {
+        check_finite(s)?;
+    }
+    let values = (0..fz.len())
+        .map(|k| nij_at(fx.values[k], fz.values[k], my.values[k], c, d).1)
+        .collect();
+    Ok(Signal::new(fz.t0, fz.dt, values))
+}
+
+/// The mode and Nij of one sample: Fz (N), the moment about the occipital
+/// condyles My − d·Fx (N·m), each over its critical value for the mode.
+fn nij_at(fx: f64, fz: f64, my: f64, c: NijCritical, d: f64) -> (NijMode, f64) {
+    let m = my - d * fx;
+    let (mode, fc, mc) = match (fz >= 0.0, m >= 0.0) {
+        (true, false) => (NijMode::TensionExtension, c.tension, c.extension),
+        (true, true) => (NijMode::TensionFlexion, c.tension, c.flexion),
+        (false, false) => (NijMode::CompressionExtension, c.compression, c.extension),
+        (false, true) => (NijMode::CompressionFlexion, c.compression, c.flexion),
+    };
+    (mode, fz.abs() / fc + m.abs() / mc)
 }
 
 /// Peak upper-neck tension and compression (both positive, N) from Fz.

@@ -36,6 +36,17 @@ pub fn tibia_index(
     critical: TibiaCritical,
     compression_only: bool,
 ) -> Result<PeakAt, CriteriaError> {
+    PeakAt::max(&tibia_index_series(mx, my, fz, critical, compression_only)?)
+}
+
+/// The per-sample Tibia Index of one load cell, TI(t).
+pub fn tibia_index_series(
+    mx: &Signal,
+    my: &Signal,
+    fz: &Signal,
+    critical: TibiaCritical,
+    compression_only: bool,
+) -> Result<Signal, CriteriaError> {
     check_same_grid("tibia index (Mx, My, Fz)", &[mx, my, fz])?;
     for s in [mx, my, fz] {
         check_finite(s)?;
@@ -50,7 +61,7 @@ pub fn tibia_index(
             }
         })
         .collect();
-    PeakAt::max(&Signal::new(fz.t0, fz.dt, ti))
+    Ok(Signal::new(fz.t0, fz.dt, ti))
 }
 
 /// Peak tibia compression (N, positive) from axial force `fz` (compression negative).

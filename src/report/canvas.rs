@@ -50,12 +50,12 @@ fn register_fonts() -> Result<(), String> {
 }
 
 /// Renders a `width × height` image with `draw` on a white background, then
-/// writes it to `path` as PNG, atomically.
+/// writes it to `path` as PNG, atomically; returns the PNG bytes.
 pub fn render_png(
     path: &Path,
     (width, height): (u32, u32),
     draw: impl FnOnce(&Area) -> Result<(), String>,
-) -> Result<(), ReportError> {
+) -> Result<Vec<u8>, ReportError> {
     let render = |message: String| ReportError::Render {
         path: path.to_path_buf(),
         message,
@@ -71,5 +71,6 @@ pub fn render_png(
     image::codecs::png::PngEncoder::new(&mut png)
         .write_image(&pixels, width, height, image::ColorType::Rgb8)
         .map_err(|e| render(format!("PNG encoding: {e}")))?;
-    write_atomically(path, &png).map_err(|e| ReportError::io(path, e))
+    write_atomically(path, &png).map_err(|e| ReportError::io(path, e))?;
+    Ok(png)
 }

@@ -185,8 +185,13 @@ impl std::fmt::Display for Significant {
     }
 }
 
-/// Writes `maps` as one PNG of 1000×600 panels, `columns` wide, atomically.
-pub fn write_heatmap_png(path: &Path, maps: &[HeatMap], columns: usize) -> Result<(), ReportError> {
+/// Writes `maps` as one PNG of 1000×600 panels, `columns` wide, atomically;
+/// returns the PNG bytes.
+pub fn write_heatmap_png(
+    path: &Path,
+    maps: &[HeatMap],
+    columns: usize,
+) -> Result<Vec<u8>, ReportError> {
     let invalid = |title: &str, reason: String| ReportError::Data {
         path: path.to_path_buf(),
         title: title.into(),

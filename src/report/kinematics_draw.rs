@@ -1,277 +1,399 @@
-//! Drawing snapshots: each view's outlines as screen polylines, then the two
-//! views side by side at one common, equal scale with a legend of times.
+//! Drawing the kinematics filmstrip: which instants to show (a fixed
+//! interval plus the key events), one window per view fitted to the bodies,
+//! and each panel — vehicle surfaces filled grey, bodies in one colour,
+//! touching surfaces highlighted, belts, ground — at one common scale.
 
 use super::canvas::{Area, FONT};
-use super::kinematics::{Snapshot, WorldShape};
-use super::plot_draw::{tick, Span};
-use super::projection::{clip_line, ellipsoid_silhouette, mesh_outline, View};
+use super::kinematics::{Event, Snapshot, WorldShape};
+use super::projection::{clip_line, ellipsoid_silhouette, View};
 use crate::contact::set::Frame;
-use nalgebra::{Point2, Vector2};
+use nalgebra::{Point2, Point3, Vector2};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Points on each ellipse outline.
-const ELLIPSE_POINTS: usize = 72;
-/// Colour of world-fixed surfaces.
-const FIXED: RGBColor = RGBColor(110, 110, 110);
-/// Width of the legend strip, pixels.
-const LEGEND_WIDTH: u32 = 170;
-/// Panel margin, axis label areas, pixels.
-const MARGIN: u32 = 12;
-const X_LABEL_AREA: u32 = 50;
-const Y_LABEL_AREA: u32 = 70;
+const ELLIPSE_POINTS: usize = 48;
+/// Fill of vehicle and world surfaces.
+pub const SURFACE_FILL: RGBColor = RGBColor(190, 190, 190);
+const SURFACE_EDGE: RGBColor = RGBColor(120, 120, 120);
+/// Fill of bodies.
+pub const BODY_FILL: RGBColor = RGBColor(92, 130, 180);
+const BODY_EDGE: RGBColor = RGBColor(30, 50, 90);
+/// Fill of a body while it touches another surface, and of the surface it touches.
+pub const TOUCH_FILL: RGBColor = RGBColor(235, 110, 20);
+const TOUCHED_SURFACE: RGBColor = RGBColor(245, 190, 140);
+const BELT: RGBColor = RGBColor(20, 20, 20);
+/// Height of a panel's drawing, pixels; its width follows the view's aspect.
+const PANEL_H: f64 = 300.0;
+/// Panels per row before the strip wraps.
+const COLUMNS: usize = 7;
+/// Title, caption and row-label heights, pixels.
+const TITLE_H: u32 = 50;
+const CAPTION_H: u32 = 26;
+const LEGEND_H: u32 = 40;
+/// Intervals the fixed instants may use, s (the smallest giving ≤ 8 panels).
+const INTERVALS: [f64; 7] = [0.005, 0.01, 0.02, 0.025, 0.05, 0.1, 0.2];
+/// A fixed instant this close to an event is dropped in its favour, s.
+const NEAR_EVENT: f64 = 0.004;
+/// Margin of the view windows around the bodies, m.
+const WINDOW_MARGIN: f64 = 0.12;
 
-/// One outline in screen coordinates; `instant` is `None` for a world-fixed surface.
-pub struct Stroke {
-    instant: Option<usize>,
-    width: u32,
-    points: Vec<Point2<f64>>,
-}
-
-/// An infinite plane seen edge-on: the screen line `n·s = k`.
-pub struct Line {
-    instant: Option<usize>,
-    n: Vector2<f64>,
-    k: f64,
-}
-
-/// Everything one view shows, and the bounding box of its finite outlines.
-pub struct ViewDrawing {
-    name: &'static str,
-    axes: (&'static str, &'static str),
-    strokes: Vec<Stroke>,
-    lines: Vec<Line>,
+/// One view's window: its screen axes and world bounds on screen.
+#[derive(Debug, Clone, Copy)]
+struct Window {
+    view: View,
     lo: Point2<f64>,
     hi: Point2<f64>,
 }
 
-/// Side and front views of `snapshots`; an error if nothing finite is drawn.
-pub fn strokes(snapshots: &[Snapshot]) -> Result<[ViewDrawing; 2], String> {
-    let side = view(snapshots, &View::SIDE, "side view", ("x (m)", "z (m)"))?;
-    let front = view(snapshots, &View::FRONT, "front view", ("y (m)", "z (m)"))?;
-    Ok([side, front])
+/// The chosen panels and the windows they share.
+pub struct Filmstrip<'a> {
+    /// (snapshot, caption) per panel, in time order.
+    panels: Vec<(&'a Snapshot, String)>,
+    windows: [Window; 2],
+    scale: f64,
 }
 
-fn view(
-    snapshots: &[Snapshot],
+/// The times to show: a fixed interval over the run and the events, the
+/// fixed ones near an event left out.
+fn instants(end: f64, events: &[Event]) -> Vec<(f64, String)> {
+    let interval = INTERVALS
+        .into_iter()
+        .find(|i| end / i <= 8.0)
+        .unwrap_or(INTERVALS[INTERVALS.len() - 1]);
+    let fixed = (0..)
+        .map(|k| k as f64 * interval)
+        .take_while(|t| *t <= end + 1e-9)
+        .filter(|t| events.iter().all(|e| (e.1 - t).abs() > NEAR_EVENT))
+        .map(|t| (t, String::new()));
+    let mut all: Vec<(f64, String)> = fixed
+        .chain(
+            events
+                .iter()
+                .filter(|e| e.1 >= 0.0 && e.1 <= end)
+                .map(|(label, t)| (*t, label.clone())),
+        )
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    all
+}
+
+/// Screen bounds of the bodies' silhouettes in `view` over `snaps`.
+fn body_bounds<'a>(
+    snaps: impl Iterator<Item = &'a Snapshot>,
     view: &View,
-    name: &'static str,
-    axes: (&'static str, &'static str),
-) -> Result<ViewDrawing, String> {
-    let mut strokes = Vec::new();
-    let mut lines = Vec::new();
-    for (i, snap) in snapshots.iter().enumerate() {
-        for s in &snap.surfaces {
-            let (instant, width) = match s.frame {
-                Frame::World if i > 0 => continue,
-                Frame::World => (None, 1),
-                Frame::Body(_) => (Some(i), 2),
-                Frame::Kinematic(_) => (Some(i), 1),
-            };
-            let mut add = |points| {
-                strokes.push(Stroke {
-                    instant,
-                    width,
-                    points,
-                })
-            };
-            match &s.shape {
-                WorldShape::Ellipsoid(e) => {
-                    add(ellipsoid_silhouette(e, view).outline(ELLIPSE_POINTS))
-                }
-                WorldShape::Mesh { mesh, pose } => mesh_outline(mesh, pose, view)
-                    .into_iter()
-                    .for_each(|seg| add(seg.to_vec())),
-                WorldShape::Plane(p) => match p.rectangle {
-                    Some(r) => {
-                        let (u, v) = (r.u.into_inner() * r.half_u, p.normal.cross(&r.u) * r.half_v);
-                        let corners = [u + v, v - u, -u - v, u - v, u + v];
-                        add(corners
-                            .iter()
-                            .map(|c| view.project(&(p.point.coords + c)))
-                            .collect())
-                    }
-                    None if p.normal.dot(&view.depth()).abs() < 1e-9 => lines.push(Line {
-                        instant,
-                        n: Vector2::new(p.normal.dot(&view.u), p.normal.dot(&view.v)),
-                        k: p.normal.dot(&p.point.coords),
-                    }),
-                    None => {} // seen face-on: it would cover the whole view
-                },
+) -> Option<(Point2<f64>, Point2<f64>)> {
+    let mut lo = Point2::new(f64::INFINITY, f64::INFINITY);
+    let mut hi = Point2::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for s in snaps.flat_map(|s| &s.surfaces) {
+        if let (Frame::Body(_), WorldShape::Ellipsoid(e)) = (s.frame, &s.shape) {
+            for p in ellipsoid_silhouette(e, view).outline(16) {
+                lo = lo.inf(&p);
+                hi = hi.sup(&p);
             }
         }
     }
-    let points = || {
-        strokes
-            .iter()
-            .flat_map(|s| &s.points)
-            .filter(|p| p.x.is_finite() && p.y.is_finite())
-    };
-    let lo = points().fold(Point2::new(f64::INFINITY, f64::INFINITY), |a, p| a.inf(p));
-    let hi = points().fold(Point2::new(f64::NEG_INFINITY, f64::NEG_INFINITY), |a, p| {
-        a.sup(p)
-    });
-    if !(lo.x <= hi.x && lo.y <= hi.y) {
-        return Err(format!(
-            "the {name} shows no ellipsoid, finite plane or mesh"
-        ));
-    }
-    Ok(ViewDrawing {
-        name,
-        axes,
-        strokes,
-        lines,
-        lo,
-        hi,
-    })
+    (lo.x <= hi.x && lo.y <= hi.y).then_some((lo, hi))
 }
 
-/// Early → late colour ramp (dark blue, blue, teal, orange, red), `f` in 0..=1.
-fn ramp(f: f64) -> RGBColor {
-    const STOPS: [(f64, f64, f64); 5] = [
-        (40.0, 30.0, 120.0),
-        (30.0, 110.0, 220.0),
-        (20.0, 160.0, 130.0),
-        (235.0, 150.0, 20.0),
-        (200.0, 25.0, 30.0),
-    ];
-    let x = f.clamp(0.0, 1.0) * (STOPS.len() - 1) as f64;
-    let k = (x.floor() as usize).min(STOPS.len() - 2);
-    let w = x - k as f64;
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
-    let mix = |p: f64, q: f64| (p + w * (q - p)).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
-}
-
-/// Colour of instant `i` of `n` (`None`: world-fixed).
-fn instant_colour(instant: Option<usize>, n: usize) -> RGBColor {
-    instant.map_or(FIXED, |i| ramp(i as f64 / (n.max(2) - 1) as f64))
-}
-
-/// Draws the titled figure: the two views at one common scale (metres per
-/// pixel equal in x and z and in both panels, z ranges shared) and the legend.
-pub fn draw_views(
-    area: &Area,
-    title: &str,
-    views: &[ViewDrawing; 2],
-    times: &[f64],
-) -> Result<(), String> {
-    let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
-    let body = area
-        .titled(title, (FONT, 28).into_font().style(FontStyle::Bold))
-        .map_err(e)?;
-    let (width, _) = body.dim_in_pixel();
-    let avail = width.saturating_sub(LEGEND_WIDTH) as f64;
-    let spans = [0, 1].map(|i| (views[i].hi.x - views[i].lo.x).max(1e-3));
-    let share = (spans[0] / (spans[0] + spans[1])).clamp(0.35, 0.72);
-    let (side, rest) = body.split_horizontally((avail * share) as u32);
-    let (front, legend) = rest.split_horizontally((avail * (1.0 - share)) as u32);
-    let panels = [
-        side.titled(views[0].name, (FONT, 20)).map_err(e)?,
-        front.titled(views[1].name, (FONT, 20)).map_err(e)?,
-    ];
-    let (zlo, zhi) = (
-        views[0].lo.y.min(views[1].lo.y),
-        views[0].hi.y.max(views[1].hi.y),
-    );
-    let plot_px = |p: &Area| {
-        let (w, h) = p.dim_in_pixel();
-        let w = w.saturating_sub(2 * MARGIN + Y_LABEL_AREA).max(1) as f64;
-        let h = h.saturating_sub(2 * MARGIN + X_LABEL_AREA).max(1) as f64;
-        (w, h)
-    };
-    // Metres per pixel: the larger need of the two panels, plus a 6 % margin.
-    let scale = 1.06
-        * views
-            .iter()
-            .zip(&panels)
-            .map(|(v, p)| {
-                let (w, h) = plot_px(p);
-                ((v.hi.x - v.lo.x) / w).max((zhi - zlo) / h)
+impl<'a> Filmstrip<'a> {
+    /// The panels for `snapshots` (nearest snapshot to each instant) and
+    /// windows fitted to the bodies; an error if there is nothing to draw.
+    pub fn choose(snapshots: &'a [Snapshot], events: &[Event]) -> Result<Self, String> {
+        let end = snapshots
+            .last()
+            .map(|s| s.time)
+            .ok_or("no snapshots were recorded")?;
+        let nearest = |t: f64| {
+            snapshots
+                .iter()
+                .min_by(|a, b| (a.time - t).abs().total_cmp(&(b.time - t).abs()))
+                .expect("not empty")
+        };
+        let panels: Vec<(&Snapshot, String)> = instants(end, events)
+            .into_iter()
+            .map(|(t, label)| (nearest(t), label))
+            .collect();
+        let windows = [View::SIDE, View::FRONT].map(|view| {
+            body_bounds(panels.iter().map(|p| p.0), &view).map(|(lo, hi)| Window {
+                view,
+                lo: lo - Vector2::repeat(WINDOW_MARGIN),
+                hi: hi + Vector2::repeat(WINDOW_MARGIN),
             })
-            .fold(1e-6, f64::max);
-    let zc = 0.5 * (zlo + zhi);
-    for (v, panel) in views.iter().zip(&panels) {
-        let (w, h) = plot_px(panel);
-        let xc = 0.5 * (v.lo.x + v.hi.x);
-        let (x0, x1) = (xc - 0.5 * w * scale, xc + 0.5 * w * scale);
-        let (z0, z1) = (zc - 0.5 * h * scale, zc + 0.5 * h * scale);
-        let mut chart = ChartBuilder::on(panel)
-            .margin(MARGIN)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(x0..x1, z0..z1)
-            .map_err(e)?;
-        chart
-            .configure_mesh()
-            .x_desc(v.axes.0)
-            .y_desc(v.axes.1)
-            .axis_desc_style((FONT, 18))
-            .label_style((FONT, 14))
-            .bold_line_style(RGBColor(215, 215, 215))
-            .light_line_style(RGBColor(242, 242, 242))
-            .x_label_formatter(&|v| tick(*v, Span { lo: x0, hi: x1 }))
-            .y_label_formatter(&|v| tick(*v, Span { lo: z0, hi: z1 }))
-            .draw()
-            .map_err(e)?;
-        let n = times.len();
-        for l in &v.lines {
-            let ends = clip_line(l.n, l.k, Point2::new(x0, z0), Point2::new(x1, z1));
-            let style = instant_colour(l.instant, n).stroke_width(2);
-            if let Some([a, b]) = ends {
-                chart
-                    .draw_series(LineSeries::new([(a.x, a.y), (b.x, b.y)], style))
-                    .map_err(e)?;
-            }
-        }
-        for s in &v.strokes {
-            let style = instant_colour(s.instant, n).stroke_width(s.width);
-            let points = s.points.iter().map(|p| (p.x, p.y));
-            chart
-                .draw_series(LineSeries::new(points, style))
-                .map_err(e)?;
-        }
+        });
+        let [Some(side), Some(front)] = windows else {
+            return Err("the snapshots show no body ellipsoid".into());
+        };
+        // One scale for both views: the taller window fills PANEL_H.
+        let height = (side.hi.y - side.lo.y).max(front.hi.y - front.lo.y);
+        Ok(Filmstrip {
+            panels,
+            windows: [side, front],
+            scale: PANEL_H / height,
+        })
     }
-    draw_time_legend(
-        &legend,
-        times,
-        views
+
+    /// Panel width of window `w`, pixels.
+    fn width(&self, w: &Window) -> u32 {
+        ((w.hi.x - w.lo.x) * self.scale).ceil() as u32
+    }
+
+    /// Image size: rows of up to [`COLUMNS`] panels, a side and a front row each.
+    pub fn size(&self) -> (u32, u32) {
+        let columns = self.panels.len().clamp(1, COLUMNS) as u32;
+        let chunks = self.panels.len().div_ceil(COLUMNS).max(1) as u32;
+        let widest = self
+            .windows
             .iter()
-            .any(|v| v.strokes.iter().any(|s| s.instant.is_none()) || !v.lines.is_empty()),
-    )
+            .map(|w| self.width(w))
+            .max()
+            .unwrap_or(1);
+        let panel_h = PANEL_H as u32 + CAPTION_H;
+        (
+            columns * (widest + 8) + 8,
+            TITLE_H + chunks * 2 * (panel_h + 8) + LEGEND_H,
+        )
+    }
 }
 
-/// The legend strip: one coloured line and time (ms) per instant, then the
-/// grey of world-fixed surfaces if there are any.
-fn draw_time_legend(area: &Area, times: &[f64], fixed: bool) -> Result<(), String> {
-    let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
-    let (_, height) = area.dim_in_pixel();
-    let rows = times.len() + usize::from(fixed) + 1;
-    let row = ((height as i32 - 60) / rows as i32).clamp(8, 28);
-    let every = (14 / row + 1) as usize; // label every k-th instant when rows are tight
-    let font = (FONT, 16)
-        .into_font()
-        .color(&BLACK)
-        .pos(Pos::new(HPos::Left, VPos::Center));
-    area.draw(&Text::new("time", (20, 40), font.clone()))
-        .map_err(e)?;
-    let entry = |k: usize, colour: RGBColor, label: Option<String>| {
-        let y = 40 + row * (k as i32 + 1);
-        area.draw(&PathElement::new(
-            [(20, y), (56, y)],
-            colour.stroke_width(3),
-        ))
-        .map_err(e)?;
-        label.map_or(Ok(()), |l| {
-            area.draw(&Text::new(l, (66, y), font.clone())).map_err(e)
-        })
-    };
-    for (i, t) in times.iter().enumerate() {
-        let label = (i % every == 0 || i + 1 == times.len()).then(|| format!("{:.0} ms", t * 1e3));
-        entry(i, instant_colour(Some(i), times.len()), label)?;
+/// Sutherland–Hodgman: `poly` clipped to the box `lo..hi`.
+fn clip(poly: &[Point2<f64>], lo: Point2<f64>, hi: Point2<f64>) -> Vec<Point2<f64>> {
+    let mut out = poly.to_vec();
+    for (axis, bound, keep_below) in [
+        (0, lo.x, false),
+        (0, hi.x, true),
+        (1, lo.y, false),
+        (1, hi.y, true),
+    ] {
+        let inside = |p: &Point2<f64>| (p[axis] <= bound) == keep_below;
+        let input = std::mem::take(&mut out);
+        for (k, p) in input.iter().enumerate() {
+            let q = &input[(k + 1) % input.len()];
+            if inside(p) {
+                out.push(*p);
+            }
+            if inside(p) != inside(q) {
+                let f = (bound - p[axis]) / (q[axis] - p[axis]);
+                out.push(p + (q - p) * f);
+            }
+        }
     }
-    if fixed {
-        entry(times.len(), FIXED, Some("fixed".into()))?;
+    out
+}
+
+/// Draws the titled filmstrip.
+pub fn draw_filmstrip(area: &Area, title: &str, film: &Filmstrip) -> Result<(), String> {
+    let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
+    let centre = Pos::new(HPos::Center, VPos::Center);
+    let (width, height) = area.dim_in_pixel();
+    area.draw(&Text::new(
+        title.to_string(),
+        (width as i32 / 2, TITLE_H as i32 / 2),
+        (FONT, 26)
+            .into_font()
+            .style(FontStyle::Bold)
+            .color(&BLACK)
+            .pos(centre),
+    ))
+    .map_err(e)?;
+    let widest = film
+        .windows
+        .iter()
+        .map(|w| film.width(w))
+        .max()
+        .unwrap_or(1) as i32;
+    let panel_h = PANEL_H as i32 + CAPTION_H as i32;
+    for (k, (snap, label)) in film.panels.iter().enumerate() {
+        let (chunk, column) = ((k / COLUMNS) as i32, (k % COLUMNS) as i32);
+        for (row, w) in film.windows.iter().enumerate() {
+            let top = TITLE_H as i32 + (chunk * 2 + row as i32) * (panel_h + 8);
+            let pw = film.width(w) as i32;
+            let left = 8 + column * (widest + 8) + (widest - pw) / 2;
+            // The side row carries the time and event; the front row its view name.
+            let caption = match (row, label.is_empty()) {
+                (1, _) => format!("front {:.1} ms", snap.time * 1e3),
+                (_, true) => format!("side {:.1} ms", snap.time * 1e3),
+                (_, false) => format!("side {:.1} ms: {label}", snap.time * 1e3),
+            };
+            let ink = if label.is_empty() { BLACK } else { TOUCH_FILL };
+            area.draw(&Text::new(
+                caption,
+                (left + 2, top + CAPTION_H as i32 / 2),
+                (FONT, 15)
+                    .into_font()
+                    .color(&ink)
+                    .pos(Pos::new(HPos::Left, VPos::Center)),
+            ))
+            .map_err(e)?;
+            let origin = (left, top + CAPTION_H as i32);
+            draw_panel(area, snap, w, film.scale, origin, pw).map_err(e)?;
+        }
+    }
+    draw_legend(area, (width, height)).map_err(e)
+}
+
+type DrawResult = Result<
+    (),
+    plotters::drawing::DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>,
+>;
+
+/// One view of one snapshot with its top-left corner at `origin` (pixels).
+fn draw_panel(
+    area: &Area,
+    snap: &Snapshot,
+    w: &Window,
+    scale: f64,
+    origin: (i32, i32),
+    pw: i32,
+) -> DrawResult {
+    let px = |p: &Point2<f64>| {
+        (
+            origin.0 + ((p.x - w.lo.x) * scale).round() as i32,
+            origin.1 + ((w.hi.y - p.y) * scale).round() as i32,
+        )
+    };
+    let ph = PANEL_H as i32;
+    area.draw(&Rectangle::new(
+        [origin, (origin.0 + pw, origin.1 + ph)],
+        RGBColor(250, 250, 250).filled(),
+    ))?;
+    let fill = |poly: Vec<Point2<f64>>, colour: RGBColor, edge: RGBColor| -> Result<(), _> {
+        let clipped = clip(&poly, w.lo, w.hi);
+        if clipped.len() >= 3 {
+            let pts: Vec<(i32, i32)> = clipped.iter().map(px).collect();
+            area.draw(&Polygon::new(pts.clone(), colour.filled()))?;
+            let closed: Vec<(i32, i32)> = pts.iter().copied().chain(pts.first().copied()).collect();
+            area.draw(&PathElement::new(closed, edge.stroke_width(1)))?;
+        }
+        Ok(())
+    };
+    // Surfaces that are not bodies: meshes triangle by triangle, rectangles,
+    // infinite planes seen edge-on as a line.
+    for s in &snap.surfaces {
+        let colour = if s.touching {
+            TOUCHED_SURFACE
+        } else {
+            SURFACE_FILL
+        };
+        match (&s.shape, s.frame) {
+            (WorldShape::Mesh { mesh, pose }, _) => {
+                let v: Vec<Point2<f64>> = mesh
+                    .vertices()
+                    .iter()
+                    .map(|v| w.view.project(&(pose * Point3::from(*v)).coords))
+                    .collect();
+                for t in mesh.triangles() {
+                    let tri = t.iter().map(|&i| v[i as usize]).collect();
+                    fill(tri, colour, colour)?;
+                }
+            }
+            (WorldShape::Plane(p), _) => match p.rectangle {
+                Some(r) => {
+                    let (u, v) = (r.u.into_inner() * r.half_u, p.normal.cross(&r.u) * r.half_v);
+                    let corners = [u + v, v - u, -u - v, u - v]
+                        .iter()
+                        .map(|c| w.view.project(&(p.point.coords + c)))
+                        .collect();
+                    fill(corners, colour, SURFACE_EDGE)?;
+                }
+                None if p.normal.dot(&w.view.depth()).abs() < 1e-9 => {
+                    let n = Vector2::new(p.normal.dot(&w.view.u), p.normal.dot(&w.view.v));
+                    let k = p.normal.dot(&p.point.coords);
+                    if let Some([a, b]) = clip_line(n, k, w.lo, w.hi) {
+                        area.draw(&PathElement::new(
+                            [px(&a), px(&b)],
+                            SURFACE_EDGE.stroke_width(3),
+                        ))?;
+                    }
+                }
+                None => {}
+            },
+            (WorldShape::Ellipsoid(el), frame) if !matches!(frame, Frame::Body(_)) => {
+                fill(
+                    ellipsoid_silhouette(el, &w.view).outline(ELLIPSE_POINTS),
+                    colour,
+                    SURFACE_EDGE,
+                )?;
+            }
+            _ => {}
+        }
+    }
+    // Bodies, far ones first.
+    let mut bodies: Vec<(f64, &super::kinematics::PlacedSurface)> = snap
+        .surfaces
+        .iter()
+        .filter(|s| matches!(s.frame, Frame::Body(_)))
+        .filter_map(|s| match &s.shape {
+            WorldShape::Ellipsoid(el) => Some((-w.view.depth().dot(&el.centre().coords), s)),
+            _ => None,
+        })
+        .collect();
+    bodies.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (_, s) in bodies {
+        if let WorldShape::Ellipsoid(el) = &s.shape {
+            let colour = if s.touching { TOUCH_FILL } else { BODY_FILL };
+            fill(
+                ellipsoid_silhouette(el, &w.view).outline(ELLIPSE_POINTS),
+                colour,
+                BODY_EDGE,
+            )?;
+        }
+    }
+    for belt in &snap.belts {
+        let pts: Vec<(i32, i32)> = belt
+            .iter()
+            .map(|p| px(&w.view.project(&p.coords)))
+            .collect();
+        area.draw(&PathElement::new(pts, BELT.stroke_width(3)))?;
+    }
+    area.draw(&Rectangle::new(
+        [origin, (origin.0 + pw, origin.1 + ph)],
+        RGBColor(160, 160, 160).stroke_width(1),
+    ))?;
+    // A 0.5 m scale bar in the upper right.
+    let bar = (0.5 * scale).round() as i32;
+    let y = origin.1 + 24;
+    let x1 = origin.0 + pw - 10;
+    area.draw(&PathElement::new(
+        [(x1 - bar, y), (x1, y)],
+        BLACK.stroke_width(2),
+    ))?;
+    area.draw(&Text::new(
+        "0.5 m",
+        (x1 - bar / 2, y - 10),
+        (FONT, 13)
+            .into_font()
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    Ok(())
+}
+
+/// The key to the fills along the bottom.
+fn draw_legend(area: &Area, (width, height): (u32, u32)) -> DrawResult {
+    let y = height as i32 - LEGEND_H as i32 / 2;
+    let entries = [
+        (BODY_FILL, "body"),
+        (SURFACE_FILL, "vehicle / world surface"),
+        (TOUCH_FILL, "body in contact"),
+        (TOUCHED_SURFACE, "surface it touches"),
+        (BELT, "belt webbing"),
+    ];
+    let mut x = (width as i32 - entries.len() as i32 * 230) / 2;
+    for (colour, label) in entries {
+        area.draw(&Rectangle::new(
+            [(x, y - 8), (x + 26, y + 8)],
+            colour.filled(),
+        ))?;
+        area.draw(&Text::new(
+            label,
+            (x + 34, y),
+            (FONT, 16)
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+        x += 230;
     }
     Ok(())
 }

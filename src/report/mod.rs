@@ -1,12 +1,15 @@
-//! Output files: channel time histories as CSV, line plots and kinematics
-//! figures as PNG, the injury summary as CSV and terminal table — all
+//! Output files: channel time histories as CSV, line plots and the
+//! kinematics filmstrip as PNG, the injury summary as CSV and terminal
+//! table, and the report page `report.html` with its animated view — all
 //! written atomically.
 
+mod animation;
 mod atomic;
 mod canvas;
 mod channels_csv;
 mod error;
 mod heatmap;
+mod html;
 mod kinematics;
 mod kinematics_draw;
 mod plot;
@@ -14,13 +17,15 @@ mod plot_draw;
 pub mod projection;
 mod summary;
 
+pub use animation::animation_json;
 pub use atomic::write_atomically;
 pub use channels_csv::write_channels;
 pub use error::ReportError;
 pub use heatmap::{write_heatmap_png, HeatMap};
+pub use html::{escape, render_html, write_html, Cell, Figure, Page, Section};
 pub use kinematics::{
-    write_kinematics_png, PlacedSurface, Snapshot, SnapshotRecorder, WorldShape, KINEMATICS_SIZE,
-    SNAPSHOT_INTERVAL,
+    write_kinematics_png, Event, PlacedSurface, Scene, Snapshot, SnapshotRecorder, WorldShape,
+    SNAPSHOT_INTERVAL, TOUCH_N,
 };
 pub use plot::{write_grid_png, write_png, Corridor, Limit, Plot, Series, Shade, PLOT_SIZE};
 pub use summary::{format_table, write_summary_csv, SummaryRow, SUMMARY_COLUMNS};

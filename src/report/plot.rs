@@ -53,6 +53,8 @@ pub struct Plot {
     pub corridors: Vec<Corridor>,
     pub limits: Vec<Limit>,
     pub shades: Vec<Shade>,
+    /// A fixed x range (a zoom), or `None` to fit the data.
+    pub x_range: Option<(f64, f64)>,
 }
 
 impl Plot {
@@ -96,6 +98,12 @@ impl Plot {
         self
     }
 
+    /// Shows only `lo..hi` of x (a zoom); y fits the data inside it.
+    pub fn x_range(mut self, lo: f64, hi: f64) -> Self {
+        self.x_range = Some((lo, hi));
+        self
+    }
+
     /// Adds a shaded x-interval.
     pub fn shade(mut self, label: &str, x0: f64, x1: f64) -> Self {
         self.shades.push(Shade {
@@ -109,14 +117,14 @@ impl Plot {
 
 /// Writes `plot` as a 1000×600 PNG (atomically). A plot without any finite
 /// point in its series or corridors, or with x and y of different lengths,
-/// is an error.
-pub fn write_png(path: &Path, plot: &Plot) -> Result<(), ReportError> {
+/// is an error. Returns the PNG bytes.
+pub fn write_png(path: &Path, plot: &Plot) -> Result<Vec<u8>, ReportError> {
     write_grid_png(path, std::slice::from_ref(plot), 1)
 }
 
 /// Writes `plots` as one PNG of panels of 1000×600, `columns` wide (rows
-/// fill up as needed), atomically.
-pub fn write_grid_png(path: &Path, plots: &[Plot], columns: usize) -> Result<(), ReportError> {
+/// fill up as needed), atomically. Returns the PNG bytes.
+pub fn write_grid_png(path: &Path, plots: &[Plot], columns: usize) -> Result<Vec<u8>, ReportError> {
     let invalid = |title: &str, reason: String| ReportError::Data {
         path: path.to_path_buf(),
         title: title.into(),

@@ -8,10 +8,85 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
 
-/// Fill of shaded x-intervals (a pale amber, like a highlighter).
-const SHADE: RGBColor = RGBColor(255, 200, 90);
-/// Colour of limit lines and their labels.
-const LIMIT: RGBColor = RGBColor(170, 0, 0);
+/// Fills of shaded x-intervals, in order (amber, sky blue, green): the
+/// HIC15, HIC36 and 3 ms windows are told apart.
+const SHADES: [RGBColor; 3] = [
+    RGBColor(255, 200, 90),
+    RGBColor(120, 180, 240),
+    RGBColor(120, 210, 120),
+];
+
+/// How a limit line is drawn: colour and dash (on, off) in pixels.
+struct LimitStyle {
+    colour: RGBColor,
+    dash: (u32, u32),
+}
+
+/// The style of a limit, by the protocol its label names: FMVSS (US
+/// regulation) dark red long dashes, Euro NCAP amber-brown short dashes,
+/// UN / GTR / EEVC (European regulation and legform) purple dash-dots, and
+/// failure values from papers (anything else) grey dots.
+fn limit_style(label: &str) -> LimitStyle {
+    let has = |k: &str| label.contains(k);
+    if has("FMVSS") || has("CFR") {
+        LimitStyle {
+            colour: RGBColor(170, 0, 0),
+            dash: (14, 6),
+        }
+    } else if has("Euro NCAP") {
+        LimitStyle {
+            colour: RGBColor(190, 110, 0),
+            dash: (7, 5),
+        }
+    } else if has("UN R") || has("GTR") || has("EEVC") || has("ECE") {
+        LimitStyle {
+            colour: RGBColor(120, 40, 160),
+            dash: (10, 4),
+        }
+    } else {
+        LimitStyle {
+            colour: RGBColor(80, 80, 80),
+            dash: (3, 4),
+        }
+    }
+}
+
+/// Colour of series `i` of `plot`: series naming a side keep one colour in
+/// every plot (left blue, right orange); the others take the palette after them.
+fn series_colour(plot: &Plot, i: usize) -> RGBColor {
+    let side = |l: &str| {
+        let l = l.to_lowercase();
+        if l.starts_with("left") {
+            Some(0)
+        } else if l.starts_with("right") {
+            Some(1)
+        } else {
+            None
+        }
+    };
+    let sided = plot.series.iter().any(|s| side(&s.label).is_some());
+    match side(&plot.series[i].label) {
+        // A second series of the same side (e.g. lower after upper) is lighter.
+        Some(c) => {
+            let before = plot.series[..i]
+                .iter()
+                .filter(|s| side(&s.label) == Some(c))
+                .count();
+            let base = colour(c);
+            let f = (0.45 * before as f64).min(0.7);
+            let mix = |v: u8| (v as f64 + f * (255.0 - v as f64)).round() as u8;
+            RGBColor(mix(base.0), mix(base.1), mix(base.2))
+        }
+        None if sided => {
+            let k = plot.series[..i]
+                .iter()
+                .filter(|s| side(&s.label).is_none())
+                .count();
+            colour(2 + k)
+        }
+        None => colour(i),
+    }
+}
 
 /// A closed interval grown to cover values.
 #[derive(Debug, Clone, Copy)]
@@ -143,12 +218,36 @@ fn ranges(plot: &Plot) -> (Span, Span) {
     let series = plot.series.iter().flat_map(curve_runs).flatten();
     let bands = plot.corridors.iter().flat_map(bands).flatten();
     let points: Vec<(f64, f64)> = series.chain(bands).collect();
-    let shades = plot.shades.iter().flat_map(|s| [s.x0, s.x1]);
-    let limits = plot.limits.iter().map(|l| l.y);
     let unit = Span { lo: 0.0, hi: 1.0 };
-    let x = Span::of(points.iter().map(|p| p.0).chain(shades)).unwrap_or(unit);
-    let y = Span::of(points.iter().map(|p| p.1).chain(limits)).unwrap_or(unit);
-    (x.padded(0.02), y.padded(0.08))
+    let x = match plot.x_range {
+        Some((lo, hi)) => Span { lo, hi },
+        None => {
+            let shades = plot.shades.iter().flat_map(|s| [s.x0, s.x1]);
+            Span::of(points.iter().map(|p| p.0).chain(shades)).unwrap_or(unit)
+        }
+    };
+    let inside = |p: &&(f64, f64)| p.0 >= x.lo && p.0 <= x.hi;
+    let data = Span::of(points.iter().filter(inside).map(|p| p.1)).unwrap_or(unit);
+    let limits = plot
+        .limits
+        .iter()
+        .map(|l| l.y)
+        .filter(|y| on_scale(*y, data));
+    let y = Span::of(limits.chain([data.lo, data.hi])).unwrap_or(unit);
+    let x = if plot.x_range.is_some() {
+        x
+    } else {
+        x.padded(0.02)
+    };
+    (x, y.padded(0.08))
+}
+
+/// Whether a limit at `y` is drawn on the axis of data spanning `data`:
+/// within two data spans of it (farther, it would flatten the curves and
+/// is noted as off scale instead).
+fn on_scale(y: f64, data: Span) -> bool {
+    let span = (data.hi - data.lo).max(1e-9 * data.hi.abs().max(data.lo.abs()).max(1.0));
+    y >= data.lo - 2.0 * span && y <= data.hi + 2.0 * span
 }
 
 /// The legend corner whose quarter of the chart holds the fewest curve points.
@@ -204,14 +303,20 @@ pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
         .y_label_formatter(&|v| tick(*v, y))
         .draw()
         .map_err(e)?;
-    for s in &plot.shades {
-        let style = SHADE.mix(0.35).filled();
-        let rect = Rectangle::new([(s.x0, y.lo), (s.x1, y.hi)], style);
-        let drawn = chart.draw_series(std::iter::once(rect)).map_err(e)?;
+    // Each interval: a pale full-height band and, so that coinciding
+    // intervals stay apart, a solid bar of its colour in its own lane at the top.
+    for (i, s) in plot.shades.iter().enumerate() {
+        let c = SHADES[i % SHADES.len()];
+        let (x0, x1) = (s.x0.clamp(x.lo, x.hi), s.x1.clamp(x.lo, x.hi));
+        let band = Rectangle::new([(x0, y.lo), (x1, y.hi)], c.mix(0.22).filled());
+        chart.draw_series(std::iter::once(band)).map_err(e)?;
+        let lane = |k: f64| y.hi - (0.012 + 0.022 * (i as f64 + k)) * (y.hi - y.lo);
+        let bar = Rectangle::new([(x0, lane(0.0)), (x1, lane(0.8))], c.filled());
+        let drawn = chart.draw_series(std::iter::once(bar)).map_err(e)?;
         if !s.label.is_empty() {
-            drawn
-                .label(&s.label)
-                .legend(move |(px, py)| Rectangle::new([(px, py - 7), (px + 22, py + 7)], style));
+            drawn.label(&s.label).legend(move |(px, py)| {
+                Rectangle::new([(px, py - 7), (px + 22, py + 7)], c.filled())
+            });
         }
     }
     for (i, c) in plot.corridors.iter().enumerate() {
@@ -232,30 +337,59 @@ pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
             }
         }
     }
-    let label_font = (FONT, 16)
-        .into_font()
-        .color(&LIMIT)
-        .pos(Pos::new(HPos::Left, VPos::Bottom));
+    let mut off_scale = Vec::new();
     for l in plot.limits.iter().filter(|l| l.y.is_finite()) {
-        let line = DashedLineSeries::new([(x.lo, l.y), (x.hi, l.y)], 12, 7, LIMIT.stroke_width(2));
+        let style = limit_style(&l.label);
+        if l.y < y.lo || l.y > y.hi {
+            let arrow = if l.y > y.hi { "↑" } else { "↓" };
+            off_scale.push((format!("{arrow} off scale: {}", l.label), style.colour));
+            continue;
+        }
+        let line = DashedLineSeries::new(
+            [(x.lo, l.y), (x.hi, l.y)],
+            style.dash.0,
+            style.dash.1,
+            style.colour.stroke_width(2),
+        );
         let drawn = chart.draw_series(line).map_err(e)?;
         if !l.label.is_empty() {
-            drawn.label(&l.label).legend(|(px, py)| {
-                PathElement::new([(px, py), (px + 22, py)], LIMIT.stroke_width(2))
+            let c = style.colour;
+            drawn.label(&l.label).legend(move |(px, py)| {
+                PathElement::new([(px, py), (px + 22, py)], c.stroke_width(2))
             });
+            let font = (FONT, 16)
+                .into_font()
+                .color(&style.colour)
+                .pos(Pos::new(HPos::Left, VPos::Bottom));
             let at = (x.lo + 0.01 * (x.hi - x.lo), l.y);
             chart
-                .draw_series(std::iter::once(Text::new(
-                    l.label.clone(),
-                    at,
-                    label_font.clone(),
-                )))
+                .draw_series(std::iter::once(Text::new(l.label.clone(), at, font)))
                 .map_err(e)?;
         }
     }
+    for (k, (text, c)) in off_scale.into_iter().enumerate() {
+        let font = (FONT, 15)
+            .into_font()
+            .color(&c)
+            .pos(Pos::new(HPos::Left, VPos::Top));
+        let at = (
+            x.lo + 0.01 * (x.hi - x.lo),
+            y.hi - (0.005 + 0.05 * k as f64) * (y.hi - y.lo),
+        );
+        chart
+            .draw_series(std::iter::once(Text::new(text, at, font)))
+            .map_err(e)?;
+    }
     for (i, s) in plot.series.iter().enumerate() {
-        let style = colour(i).stroke_width(2);
-        for (k, run) in curve_runs(s).into_iter().enumerate() {
+        let style = series_colour(plot, i).stroke_width(2);
+        let runs = curve_runs(s).into_iter().map(|run| match plot.x_range {
+            Some(_) => run
+                .into_iter()
+                .filter(|p| p.0 >= x.lo && p.0 <= x.hi)
+                .collect(),
+            None => run,
+        });
+        for (k, run) in runs.enumerate() {
             let drawn = chart.draw_series(LineSeries::new(run, style)).map_err(e)?;
             if k == 0 && !s.label.is_empty() {
                 drawn

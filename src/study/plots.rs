@@ -61,8 +61,8 @@ pub fn write(
         return Ok(vec!["plots: none (no numeric factor varies)".into()]);
     };
     let mut notes = Vec::new();
-    let mut put = |name: &str, r: Result<(), report::ReportError>| match r {
-        Ok(()) => notes.push(format!("plot: {}", out.join(name).display())),
+    let mut put = |name: &str, r: Result<Vec<u8>, report::ReportError>| match r {
+        Ok(_) => notes.push(format!("plot: {}", out.join(name).display())),
         Err(e) => notes.push(format!("plot {name} left out: {e}")),
     };
     let hic = response_plot(spec, plan, results, &layout, &HIC15);
