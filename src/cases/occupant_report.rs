@@ -212,11 +212,11 @@ pub fn charts(name: &str, r: &Results, segments: &[(String, String)]) -> Vec<Cha
 /// which the payout stays within 0.5 mm of its final value.
 pub fn events(r: &Results) -> Vec<Event> {
     let mut out = Vec::new();
-    for (name, p) in &r.payout_mm {
+    for (_, p) in &r.payout_mm {
         if let Some(&last) = p.values.last() {
             let k = p.values.iter().rposition(|v| (v - last).abs() > 0.5);
             if let Some(k) = k.filter(|&k| k + 1 < p.len()) {
-                out.push((format!("{name} payout ends"), p.time(k + 1)));
+                out.push(("belt payout ends".to_string(), p.time(k + 1)));
             }
         }
     }

@@ -173,10 +173,17 @@ impl Snapshot {
 
     /// Marks the surfaces that touch: for every contact group whose force
     /// channel `<group>_f` exceeds [`TOUCH_N`] at this instant, the two
-    /// surfaces of each of its pairs that overlap geometrically.
-    pub fn mark_contacts(&mut self, scene: &Scene, channels: &Channels) {
+    /// surfaces of each of its pairs that overlap geometrically, except the
+    /// pairs in `resting`. Returns the pairs found touching.
+    pub fn mark_contacts(
+        &mut self,
+        scene: &Scene,
+        channels: &Channels,
+        resting: &[usize],
+    ) -> Vec<usize> {
+        let mut found = Vec::new();
         let Some(row) = row_at(channels, self.time) else {
-            return;
+            return found;
         };
         for (name, pairs) in scene.groups() {
             let column = format!("{name}_f (N)");
@@ -186,16 +193,16 @@ impl Snapshot {
             if !(row[k] > TOUCH_N) {
                 continue;
             }
-            for &p in pairs {
+            for &p in pairs.iter().filter(|p| !resting.contains(p)) {
                 let pair = &scene.contact.pairs[p];
-                // Standing on the ground is not a contact worth showing.
-                let ground = matches!(&self.surfaces[pair.b].shape, WorldShape::Plane(pl) if pl.rectangle.is_none());
-                if !ground && self.overlap(pair.a, pair.b) {
+                if self.overlap(pair.a, pair.b) {
                     self.surfaces[pair.a].touching = true;
                     self.surfaces[pair.b].touching = true;
+                    found.push(p);
                 }
             }
         }
+        found
     }
 
     /// Whether ellipsoid surface `a` overlaps surface `b`.
@@ -251,11 +258,17 @@ impl<'a> SnapshotRecorder<'a> {
     }
 
     /// The snapshots with their touching surfaces marked from `channels`.
+    /// Contacts already touching in the first snapshot (standing on the
+    /// ground, sitting on the seat) are resting contacts and not marked.
     pub fn finish(self, channels: &Channels) -> Vec<Snapshot> {
         let scene = self.scene;
         let mut snapshots = self.snapshots;
+        let resting = match snapshots.first() {
+            Some(first) => first.clone().mark_contacts(&scene, channels, &[]),
+            None => Vec::new(),
+        };
         for s in &mut snapshots {
-            s.mark_contacts(&scene, channels);
+            s.mark_contacts(&scene, channels, &resting);
         }
         snapshots
     }

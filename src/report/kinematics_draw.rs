@@ -216,6 +216,12 @@ pub fn draw_filmstrip(area: &Area, title: &str, film: &Filmstrip) -> Result<(), 
                 (_, false) => format!("side {:.1} ms: {label}", snap.time * 1e3),
             };
             let ink = if label.is_empty() { BLACK } else { TOUCH_FILL };
+            // About 8 px a character: cut what would run into the next panel.
+            let fit = (widest as usize / 8).max(8);
+            let caption = match caption.chars().count() > fit {
+                true => caption.chars().take(fit - 1).chain(['…']).collect(),
+                false => caption,
+            };
             area.draw(&Text::new(
                 caption,
                 (left + 2, top + CAPTION_H as i32 / 2),
@@ -340,11 +346,13 @@ fn draw_panel(
         }
     }
     for belt in &snap.belts {
-        let pts: Vec<(i32, i32)> = belt
-            .iter()
-            .map(|p| px(&w.view.project(&p.coords)))
-            .collect();
-        area.draw(&PathElement::new(pts, BELT.stroke_width(3)))?;
+        for seg in belt.windows(2) {
+            let ends: Vec<Point2<f64>> = seg.iter().map(|p| w.view.project(&p.coords)).collect();
+            let inside: Vec<(i32, i32)> = clip(&ends, w.lo, w.hi).iter().map(px).collect();
+            if inside.len() >= 2 {
+                area.draw(&PathElement::new(inside, BELT.stroke_width(3)))?;
+            }
+        }
     }
     area.draw(&Rectangle::new(
         [origin, (origin.0 + pw, origin.1 + ph)],

@@ -342,7 +342,7 @@ pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
         let style = limit_style(&l.label);
         if l.y < y.lo || l.y > y.hi {
             let arrow = if l.y > y.hi { "↑" } else { "↓" };
-            off_scale.push((format!("{arrow} off scale: {}", l.label), style.colour));
+            off_scale.push((format!("{arrow} {} (off scale)", l.label), style.colour));
             continue;
         }
         let line = DashedLineSeries::new(
@@ -367,18 +367,15 @@ pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
                 .map_err(e)?;
         }
     }
-    for (k, (text, c)) in off_scale.into_iter().enumerate() {
-        let font = (FONT, 15)
-            .into_font()
-            .color(&c)
-            .pos(Pos::new(HPos::Left, VPos::Top));
-        let at = (
-            x.lo + 0.01 * (x.hi - x.lo),
-            y.hi - (0.005 + 0.05 * k as f64) * (y.hi - y.lo),
-        );
+    // Off-scale limits are named in the legend, with the arrow showing where they lie.
+    for (text, c) in off_scale {
         chart
-            .draw_series(std::iter::once(Text::new(text, at, font)))
-            .map_err(e)?;
+            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+            .map_err(e)?
+            .label(text)
+            .legend(move |(px, py)| {
+                PathElement::new([(px + 11, py - 7), (px + 11, py + 7)], c.stroke_width(2))
+            });
     }
     for (i, s) in plot.series.iter().enumerate() {
         let style = series_colour(plot, i).stroke_width(2);
