@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 const G: f64 = 9.81;
 
 /// Webbing with the shape of the open sled-model curve
-/// (padding-and-restraints.md §5.2, OR-SLED: F/F(12 %) = 0.15, 0.43, 0.62,
+/// (OpenRadioss Hybrid III models; UN R16, OR-SLED: F/F(12 %) = 0.15, 0.43, 0.62,
 /// 0.75, 0.87, 1.0 at 2 … 12 %), scaled to F(12 %) = 500 N so that a test
 /// mass strains it into its non-linear range.
 const SLED_SHAPE: [[f64; 2]; 7] = [

@@ -1,5 +1,5 @@
 //! The Hybrid III 50th male model against the 49 CFR 572 Subpart E
-//! certification corridors (dummy-and-pedestrian-data.md §1–2), the head
+//! certification corridors (49 CFR 572 Subpart E; NHTSA Hybrid III 50th data), the head
 //! drop's response to the skin stiffness, and the model's mass and seated
 //! dimensions.
 
@@ -92,7 +92,7 @@ fn dummy() -> CaseFile {
 
 #[test]
 fn total_mass_is_78_2_kg() {
-    // 172.3 lb = 78.2 kg [V] NHTSA-H3 (dummy-and-pedestrian-data.md §1.1), ±0.5 kg (issue 5).
+    // 172.3 lb = 78.2 kg [V] NHTSA-H3 (NHTSA Hybrid III 50th data), ±0.5 kg (issue 5).
     let m: f64 = dummy().bodies.iter().map(|b| b.mass).sum();
     assert!((m - 78.2).abs() <= 0.5, "total mass {m} kg");
 }
@@ -112,7 +112,7 @@ fn seated_dimensions_within_one_percent() {
     let top = head.position[2] + he.center[2] + he.semi_axes[2];
     let sole = foot.position[2] + fe.center[2] - fe.semi_axes[2];
     let (hip, knee, shoulder) = (joint("hip_l"), joint("knee_l"), joint("shoulder_l"));
-    // dummy-and-pedestrian-data.md §1.1/§1.3: the seat surface is z = 0, the back line x = 0.
+    // NHTSA Hybrid III 50th data: the seat surface is z = 0, the back line x = 0.
     let dims = [
         ("erect sitting height [V]", top, 0.884),
         ("H-point above seat [V]", hip[2], 0.086),

@@ -66,7 +66,7 @@ fn example_head_drop_peak() {
 
 /// Engine and criteria together: a linear-spring head drop is a half-sine
 /// pulse of peak A = v·ω/g and duration π/ω, whose HIC is
-/// 0.4146·π·(v/g)^2.5·ω^1.5 (closed form, padding-and-restraints §2.2 of the
+/// 0.4146·π·(v/g)^2.5·ω^1.5 (closed form, Gibson & Ashby 1997 [D] of the
 /// project's reference; 0.4146 = max over the window of (sin-average)^2.5 ·
 /// window fraction). `injury-sim criteria` on the run's channels gives it.
 #[test]

@@ -227,7 +227,7 @@ fn static_friction_holds_on_an_incline_and_releases_beyond_it() {
 
 /// A crushable-foam padding of a plateau stress: the column model makes the
 /// force plateau and the crush depth scale with the layer thickness
-/// (padding-and-restraints.md §2: F_t(δ) = (t/t0)·F_t0(δ·t0/t)). The ball
+/// (Gibson & Ashby 1997 [D]: F_t(δ) = (t/t0)·F_t0(δ·t0/t)). The ball
 /// stops where the work of the plateau, λ·F0·(δ − λ·δ_ramp/2), equals its
 /// kinetic energy (λ = t/t0).
 #[test]

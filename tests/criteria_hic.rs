@@ -1,6 +1,6 @@
 //! HIC: exactness of the pruned search against brute force, and closed-form
 //! values of half-sine, haversine and triangular pulses (reference
-//! `injury-criteria.md` §3; FMVSS 208 S6.2 definition).
+//! FMVSS 208 S6.2; FMVSS 208 S6.2 definition).
 
 use injury_sim::criteria::hic::{hic, HIC15_WINDOW, HIC36_WINDOW};
 use injury_sim::criteria::CriteriaError;

@@ -1,6 +1,6 @@
 //! 3 ms clip, femur corridor, tibia index, Nij, chest VC, legform, risk curves
 //! and ratings against closed forms and hand-computed answers (reference
-//! `injury-criteria.md` §4–§12).
+//! FMVSS 208 S6.3; Euro NCAP AOP; FMVSS 208 S6.4; FMVSS 208 S6.6; FMVSS 208 S6.5; UN R94; SAE J1727; UN GTR 9; EEVC WG17; Prasad & Mertz 1985; NHTSA NCAP 2008).
 
 use injury_sim::criteria::chest::viscous_criterion;
 use injury_sim::criteria::exceedance::{corridor_check, exceedance};

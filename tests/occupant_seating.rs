@@ -2,7 +2,7 @@
 //! (cases/common/seat_*.toml) places the dummy without initial-penetration
 //! error, it stays seated under gravity for 0.2 s, and its knees start inside
 //! the reference knee-gap band with the head below the roof frame
-//! (three-wheeler-geometry.md §4.2: knee gap 0.05–0.15 m; roof frame inside
+//! ([E]: knee gap 0.05–0.15 m; roof frame inside
 //! at z 1.62–1.66).
 
 mod common;
@@ -176,7 +176,7 @@ fn every_seat_settles() {
 }
 
 /// Every seat: each knee ellipsoid starts 0.05–0.15 m from the seat's knee
-/// zone, measured along the zone's normal (TWG §4.2 knee gaps), and the head
+/// zone, measured along the zone's normal ([E] knee gaps), and the head
 /// top is below every roof tube.
 #[test]
 fn knee_gaps_and_headroom() {

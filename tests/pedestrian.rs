@@ -1,6 +1,6 @@
 //! Pedestrian model and `injury-sim pedestrian`: stance, energy, trends with
 //! speed, event order, template = case files, argument errors.
-//! Study conditions: seed-paper-data.md §5 (10/20/30 km/h, central/offset, 0.2 g).
+//! Study conditions: Mukherjee, Mohan & Gawade 2007 (10/20/30 km/h, central/offset, 0.2 g).
 
 mod common;
 use common::error_of;

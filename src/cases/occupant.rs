@@ -1,7 +1,7 @@
 //! Occupant rigid-wall cases: the three-wheeler hits a rigid wall and the
 //! seated Hybrid III 50th (driver or one of the rear passengers) is thrown
 //! into the interior, unbelted or in a retrofitted lap or lap + shoulder belt
-//! (seed-paper-data.md §5). The run is in the vehicle frame: the crash pulse
+//! (Mukherjee, Mohan & Gawade 2007). The run is in the vehicle frame: the crash pulse
 //! is a uniform inertial field (DESIGN.md §5).
 //!
 //! An [`OccupantCase`] is the template of the case files
@@ -16,13 +16,13 @@ use crate::signal::ChannelTable;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// Default pulse duration, s: half-sine over 0.10 s (seed-paper-data.md §5:
+/// Default pulse duration, s: half-sine over 0.10 s (Mukherjee, Mohan & Gawade 2007:
 /// the paper's "1.5 s" is read as a slipped decimal; ≈ 0.4 m of crush).
 pub const DEFAULT_PULSE_DURATION_S: f64 = 0.10;
-/// Pulse durations accepted, s: the sweep range of seed-paper-data.md §5
+/// Pulse durations accepted, s: the sweep range of Mukherjee, Mohan & Gawade 2007
 /// (0.06–0.15 s) with a margin.
 pub const PULSE_DURATION_RANGE_S: (f64, f64) = (0.02, 0.5);
-/// Default simulated time, s (seed-paper-data.md §5: "simulate ≥ 0.2 s").
+/// Default simulated time, s (Mukherjee, Mohan & Gawade 2007: "simulate ≥ 0.2 s").
 pub const DEFAULT_DURATION_S: f64 = 0.2;
 /// Integration step, s.
 pub const TIME_STEP: f64 = 2e-5;
@@ -246,7 +246,7 @@ impl OccupantCase {
                 let (lo, hi) = PULSE_DURATION_RANGE_S;
                 if !(t.is_finite() && *t >= lo && *t <= hi) {
                     return Err(format!(
-                        "--pulse-duration {t}: must be between {lo} and {hi} s (seed-paper-data.md §5 sweeps 0.06–0.15 s)"
+                        "--pulse-duration {t}: must be between {lo} and {hi} s (Mukherjee, Mohan & Gawade 2007 sweeps 0.06–0.15 s)"
                     ));
                 }
             }
@@ -321,7 +321,7 @@ impl OccupantCase {
         let _ = writeln!(
             t,
             "# Occupant rigid-wall impact: three-wheeler at {} km/h, Hybrid III 50th in the\n\
-             # {} seat, belt: {} (seed-paper-data.md §5). Written by `injury-sim occupant`\n\
+             # {} seat, belt: {} (Mukherjee, Mohan & Gawade 2007). Written by `injury-sim occupant`\n\
              # (src/cases/occupant.rs); `injury-sim run` on this file gives the same result.\n",
             self.speed_kmh,
             self.seat.arg(),

@@ -2,7 +2,7 @@
 //! (HIC15, HIC36, 3 ms), chest (3 ms, deflection), neck (Nij, axial forces),
 //! femur (peak, Euro NCAP corridor), knee contact forces, tibia index and
 //! belt forces, plus the head's forward excursion. Limits: FMVSS 208 and the
-//! Euro NCAP sliding scales (injury-criteria.md §§4–10, src/criteria).
+//! Euro NCAP AOP sliding scales (src/criteria).
 
 use super::results::{peak, rated, Row, Table};
 use crate::criteria::exceedance::{level_held_for, DurationMode};
@@ -21,7 +21,7 @@ use crate::simulate::Channels;
 /// Standard gravity, m/s² (accelerations are reported in g).
 const G: f64 = crate::signal::units::STANDARD_GRAVITY;
 /// Webbing breaking strength, Type 1 belt assembly, N (FMVSS 209;
-/// padding-and-restraints.md §5.1): the reference for belt loads.
+/// FMVSS 209; UN R16): the reference for belt loads.
 pub const WEBBING_BREAKING_N: f64 = 26_689.0;
 /// Exceedance durations of the femur force–duration curve, s.
 const CORRIDOR_DURATIONS_MS: [f64; 11] = [0., 1., 2., 3., 4., 5., 6., 8., 10., 15., 20.];
@@ -222,7 +222,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
             &format!("knee contact force {side}"),
             peak(&knee, |v| v / 1000.0),
             "kN",
-            "knee bolster design level 4–6 kN (padding-and-restraints.md §3)",
+            "knee bolster design level 4–6 kN, an engineering estimate [E] (no primary source read)",
         ));
         knee_kn.push(knee.map(|v| v / 1000.0));
         for cell in ["upper", "lower"] {

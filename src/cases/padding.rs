@@ -2,14 +2,14 @@
 //! on the command line (`--padding SURFACE=SCALE[@THICKNESS_MM]`) or varied by
 //! a study. The layer goes in series with the surface's structure; its
 //! characteristic's table describes one thickness and scales to others by the
-//! column model (padding-and-restraints.md §2, `Characteristic::thickness`).
+//! column model (Gibson & Ashby 1997 [D], `Characteristic::thickness`).
 
 use std::fmt::Write as _;
 
 /// Largest accepted force scale.
 pub const MAX_SCALE: f64 = 10.0;
 /// Largest accepted thickness, m: more than any trim package (20–100 mm,
-/// padding-and-restraints.md §1.1, §3).
+/// ASTM D6817 / EN 13163; NHTSA DOT HS-806 537; Mizuno, Yonezawa & Kajzer 2001).
 pub const MAX_THICKNESS_M: f64 = 0.2;
 
 /// A padding layer on one surface.

@@ -1,7 +1,7 @@
 //! Pedestrian impact cases: the Bajaj RE-class three-wheeler front
 //! (`vehicle_geometry/three_wheeler/front.toml`) striking the standing 50th
 //! pedestrian (`dummies/pedestrian_50m.toml`) side-on, as in the seed study
-//! (seed-paper-data.md §5: 10/20/30 km/h, central and offset, braking 0.2 g).
+//! (Mukherjee, Mohan & Gawade 2007: 10/20/30 km/h, central and offset, braking 0.2 g).
 //!
 //! A [`PedestrianCase`] is the template of the case files
 //! `cases/pedestrian_{central,offset}_{10,20,30}.toml`: [`PedestrianCase::to_toml`]
@@ -16,14 +16,14 @@ pub const COMMON: &str = "cases/common/pedestrian_three_wheeler.toml";
 /// Standard gravity, m/s² (braking is given in g).
 pub const G: f64 = 9.80665;
 /// Highest accepted impact speed, km/h: the vehicle's top speed 55 km/h
-/// (three-wheeler-geometry.md §1 [V] SADH) with a margin.
+/// (Bajaj RE published data [V] SADH) with a margin.
 pub const MAX_SPEED_KMH: f64 = 60.0;
 /// Largest accepted offset, m: half the vehicle's 1.300 m overall width
-/// (three-wheeler-geometry.md §1 [V] RCH); beyond it the front misses.
+/// (Bajaj RE published data [V] RCH); beyond it the front misses.
 pub const MAX_OFFSET_M: f64 = 0.65;
 /// Offset of the `pedestrian_offset_*` cases, m (the issue's example).
 pub const STANDARD_OFFSET_M: f64 = 0.3;
-/// Default braking, g (seed-paper-data.md §5).
+/// Default braking, g (Mukherjee, Mohan & Gawade 2007).
 pub const DEFAULT_BRAKING_G: f64 = 0.2;
 /// Default simulated time, s.
 pub const DEFAULT_DURATION_S: f64 = 0.5;
@@ -183,7 +183,7 @@ impl PedestrianCase {
             t,
             "# Pedestrian impact: three-wheeler front at {} km/h, pedestrian centreline {} m\n\
              # from the vehicle centreline, struck on the {} side, braking {} g\n\
-             # (seed-paper-data.md §5). Written by `injury-sim pedestrian` (src/cases/pedestrian.rs);\n\
+             # (Mukherjee, Mohan & Gawade 2007). Written by `injury-sim pedestrian` (src/cases/pedestrian.rs);\n\
              # `injury-sim run` on this file gives the same result.\n",
             self.speed_kmh,
             self.offset_m,

@@ -1,7 +1,7 @@
 //! Injury results of a pedestrian run: head criteria and the surface the
 //! head hit, the order of contacts, leg, knee and pelvis loads, each with its
-//! limit and rating (limits: injury-criteria.md §3, §9, §11; failure values:
-//! dummy-and-pedestrian-data.md §3.5, KERRIGAN-2003 and LLMS).
+//! limit and rating (limits: FMVSS 208 S6.2; UN R94; SAE J1727; UN GTR 9; EEVC WG17; failure values:
+//! Kerrigan et al. 2003 and the LLMS knee study).
 
 use super::pedestrian::G;
 use super::results::{first_contacts, force, peak, rated, Row, Table};
@@ -58,18 +58,33 @@ pub fn evaluate(
             value: hic15.value,
             unit: "",
             time: Some(hic15.t1),
-            limit: Some((1000.0, "GTR 9 / UN R127 headform (injury-criteria.md §11.1); Euro NCAP bands 650/1000/1350/1700")),
-            rating: format!("{} (t1 {:.4} s, t2 {:.4} s)", band.name(), hic15.t1, hic15.t2),
+            limit: Some((
+                1000.0,
+                "UN GTR 9 / UN R127 adult headform limit; Euro NCAP PTP bands 650/1000/1350/1700",
+            )),
+            rating: format!(
+                "{} (t1 {:.4} s, t2 {:.4} s)",
+                band.name(),
+                hic15.t1,
+                hic15.t2
+            ),
         },
         Row {
             criterion: "HIC36".into(),
             value: hic36.value,
             unit: "",
             time: Some(hic36.t1),
-            limit: Some((1000.0, "tolerable HIC of the seed study (seed-paper-data.md §5)")),
+            limit: Some((
+                1000.0,
+                "tolerable HIC of the seed study (Mukherjee, Mohan & Gawade 2007)",
+            )),
             rating: format!(
                 "{} (t1 {:.4} s, t2 {:.4} s)",
-                if hic36.value <= 1000.0 { "met" } else { "exceeded" },
+                if hic36.value <= 1000.0 {
+                    "met"
+                } else {
+                    "exceeded"
+                },
                 hic36.t1,
                 hic36.t2
             ),
@@ -81,7 +96,7 @@ pub fn evaluate(
         "g",
         (
             80.0,
-            "Euro NCAP 3 ms lower limit, occupant (injury-criteria.md §10)",
+            "Euro NCAP AOP head 3 ms lower limit (occupant reference)",
         ),
     ));
     rows.push(head_impact(&t, &events, &vehicle_speed)?);
@@ -100,17 +115,17 @@ pub fn evaluate(
             format!("femur force {side}"),
             peak(&femur_f, |v| v / 1000.0),
             "kN",
-            (
-                10.0,
-                "FMVSS 208 axial femur limit, a reference only (injury-criteria.md §7.1)",
-            ),
+            (10.0, "FMVSS 208 S6.5 axial femur limit, a reference only"),
         ));
         femur_moment_nm.push(femur_m.clone());
         rows.push(rated(
             format!("femur bending moment {side}"),
             peak(&femur_m, |v| v),
             "N.m",
-            (382.0, "femur lateral failure 382 ± 103 N·m (KERRIGAN-2003)"),
+            (
+                382.0,
+                "femur lateral failure 382 ± 103 N·m (Kerrigan et al. 2003)",
+            ),
         ));
         for cell in ["upper", "lower"] {
             let n = format!("tibia_{cell}_{side}");
@@ -124,10 +139,7 @@ pub fn evaluate(
                 format!("tibia force {cell} {side}"),
                 peak(&f, |v| v / 1000.0),
                 "kN",
-                (
-                    8.0,
-                    "tibia compression, UN R94 / Euro NCAP lower limit (injury-criteria.md §9)",
-                ),
+                (8.0, "tibia compression, UN R94 / Euro NCAP AOP lower limit"),
             ));
             let fy = t.filtered(&format!("{n}_fy"), Cfc::C600)?;
             if cell == "upper" {
@@ -137,7 +149,7 @@ pub fn evaluate(
                 format!("tibia lateral force {cell} {side}"),
                 peak(&fy, |v| v.abs() / 1000.0),
                 "kN",
-                (8.0, "impact (shear) load; no lateral limit in the references, shown against the compression limit (injury-criteria.md §9)"),
+                (8.0, "impact (shear) load; no lateral limit in the references, shown against the UN R94 compression limit"),
             ));
             let ti =
                 tibia_index_series(&mx, &my, &fz, HYBRID3_50M, false).map_err(|e| e.to_string())?;
@@ -149,7 +161,7 @@ pub fn evaluate(
                 "",
                 (
                     1.3,
-                    "UN R94 (injury-criteria.md §9), HIII 50th critical values, all samples",
+                    "UN R94; SAE J1727; HIII 50th critical values, all samples",
                 ),
             ));
         }
@@ -161,7 +173,7 @@ pub fn evaluate(
             "deg",
             (
                 15.0,
-                "EEVC WG17 legform (injury-criteria.md §11.2); ligament failure ≈ 16°",
+                "EEVC WG17 legform; ligament failure ≈ 16° (LLMS knee study)",
             ),
         ));
         let shear = t.filtered(&format!("knee_shear_{side}_q0"), Cfc::C180)?;
@@ -172,7 +184,7 @@ pub fn evaluate(
             "mm",
             (
                 6.0,
-                "EEVC / GTR 9 legform (injury-criteria.md §11.2); ligament failure ≈ 15 mm",
+                "EEVC WG17 / UN GTR 9 legform; ligament failure ≈ 15 mm (LLMS knee study)",
             ),
         ));
     }
@@ -183,7 +195,7 @@ pub fn evaluate(
         "kN",
         (
             5.0,
-            "Euro NCAP upper legform sum of forces, higher limit (injury-criteria.md §11.2)",
+            "Euro NCAP PTP upper legform sum of forces, higher limit",
         ),
     ));
     Ok(Results {

@@ -1,4 +1,4 @@
-//! Chest deflection and the Viscous Criterion (reference `injury-criteria.md` §5).
+//! Chest deflection and the Viscous Criterion (FMVSS 208 S6.4; Euro NCAP AOP).
 //!
 //! * Peak sternum-to-spine deflection, CFC 180. FMVSS 208: ≤ 63 mm (S6.4(b))
 //!   or 76 mm (S6.4(a)).

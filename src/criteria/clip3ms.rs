@@ -10,7 +10,7 @@
 //!
 //! Both are evaluated on the linearly interpolated signal (crossings
 //! interpolated), and the level is found by bisection to 1e-12 of the range
-//! (reference `injury-criteria.md` §4). Closed forms for a pulse of amplitude A
+//! (FMVSS 208 S6.3; Euro NCAP AOP). Closed forms for a pulse of amplitude A
 //! and duration T ≥ τ: half-sine A·cos(πτ/2T), haversine A·cos²(πτ/2T),
 //! symmetric triangle A·(1 − τ/T).
 

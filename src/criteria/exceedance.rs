@@ -3,7 +3,7 @@
 //! The duration D(F) for which a signal is at or above F is measured on the
 //! linearly interpolated signal (level crossings interpolated between
 //! samples), either **cumulatively** (all intervals summed) or **continuously**
-//! (the longest single interval). Reference `injury-criteria.md` §4 and §7.2:
+//! (the longest single interval). Reference FMVSS 208 S6.3; Euro NCAP AOP and §7.2:
 //! FMVSS 208 S6.3 words the chest 3 ms rule cumulatively; Euro NCAP and UN R94
 //! duration corridors are usually evaluated on cumulative exceedance time
 //! [R TB021, AK-MDF]; the continuous reading is an option.

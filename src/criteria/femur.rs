@@ -7,7 +7,7 @@
 //! * UN R94: 9.07 kN → 7.58 kN at 10 ms (a separate preset) [X pyisomme, crashmetrics].
 //!
 //! The corridor is applied to the **exceedance duration** of each compression
-//! level (cumulative by default, reference `injury-criteria.md` §7.2).
+//! level (cumulative by default, Euro NCAP AOP).
 
 use super::exceedance::{corridor_check, Corridor, CorridorCheck, DurationMode};
 use super::{check_finite, CriteriaError, PeakAt};

@@ -4,7 +4,7 @@
 //!
 //! with a the resultant head acceleration in g and t in s; W = 15 ms (HIC15) or
 //! 36 ms (HIC36). FMVSS 208 says "not more than" W apart, so t2 − t1 = W is
-//! admissible (reference `injury-criteria.md` §3).
+//! admissible (FMVSS 208 S6.2).
 //!
 //! **Algorithm.** Exhaustive over sample pairs (i, j), 0 < j − i ≤ w with
 //! w = ⌊W/Δt⌋ (a relative tolerance of 1e-9 keeps the W-long window when W/Δt

@@ -1,7 +1,7 @@
 //! Pedestrian lower-legform criteria: peak upper-tibia acceleration (g), knee
 //! bending angle (deg) and knee shear displacement (mm), each the peak absolute
 //! value over the impact, compared with protocol limits
-//! (reference `injury-criteria.md` §11.2).
+//! (EEVC WG17; UN GTR 9; Euro NCAP PTP).
 
 use super::{CriteriaError, PeakAt};
 use crate::signal::Signal;

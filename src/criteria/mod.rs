@@ -1,7 +1,7 @@
 //! Injury criteria as plain functions on sampled signals ([`Signal`]), usable
 //! on simulated channels and measured test data alike. Each returns its value
 //! and where it occurred. Definitions, limits and sources: reference
-//! `injury-criteria.md` (FMVSS 208, 49 CFR 572, SAE J211-1, Euro NCAP).
+//! docs/references.md (FMVSS 208, 49 CFR 572, SAE J211-1, Euro NCAP).
 //!
 //! Units: acceleration in g, time in s, force in N, moment in N·m.
 //! Sign convention SAE J211: femur/tibia axial force negative in compression,

@@ -1,5 +1,5 @@
 //! Euro NCAP performance limits and points, and the pedestrian headform colour
-//! bands (reference `injury-criteria.md` §10, §11.1). Status tags as in the
+//! bands (Euro NCAP AOP; UN GTR 9 / UN R127; Euro NCAP PTP). Status tags as in the
 //! reference: [V] read in the source, [X] read in an open-source encoding,
 //! [R] recalled from the primary document.
 

@@ -2,7 +2,7 @@
 //! `injury-sim criteria` command prints and what report code can reuse.
 //!
 //! Each accelerometer component is filtered with its regulation CFC before the
-//! resultant is formed (SAE J211-1; reference `injury-criteria.md` §1 step 3):
+//! resultant is formed (SAE J211-1; 49 CFR 572.36):
 //! head CFC 1000, chest CFC 180 (49 CFR 572.36(i)), femur and tibia CFC 600.
 
 use super::exceedance::DurationMode;

@@ -1,4 +1,4 @@
-//! Injury risk curves (reference `injury-criteria.md` §12). Φ is the standard
+//! Injury risk curves (Prasad & Mertz 1985; NHTSA NCAP 2008). Φ is the standard
 //! normal CDF. Force arguments in kN, deflection in mm.
 
 /// Standard normal CDF Φ(x), Hart's (1968) double-precision rational

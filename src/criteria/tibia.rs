@@ -1,5 +1,5 @@
 //! Tibia Index and tibia compression (SAE J1727; Oasys T/HIS "Tibia Index";
-//! reference `injury-criteria.md` §9):
+//! UN R94; SAE J1727):
 //!
 //! TI(t) = |M_R(t)/(M_R)c| + |F_Z(t)/(F_Z)c|, M_R = √(Mx² + My²),
 //!

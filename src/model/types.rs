@@ -131,7 +131,7 @@ pub struct Characteristic {
     /// Foam thickness the table describes, m (padding characteristics). A
     /// padding layer of thickness t scales its deflections and forces by
     /// t / thickness: the column model of a crushable foam under a curved
-    /// body, F_t(δ) = (t/t0)·F_t0(δ·t0/t) (padding-and-restraints.md §2).
+    /// body, F_t(δ) = (t/t0)·F_t0(δ·t0/t) (Gibson & Ashby 1997 [D]).
     pub thickness: Option<f64>,
     #[serde(skip)]
     pub file: PathBuf,

@@ -11,7 +11,7 @@
 //!   b1 = −2(ω_a² − 1)/D, b2 = (−1 + √2·ω_a − ω_a²)/D
 //! * Y[n] = a0·X[n] + a1·X[n−1] + a2·X[n−2] + b1·Y[n−1] + b2·Y[n−2]
 //!
-//! (reference `injury-criteria.md` §2.2). The constant k puts the −3 dB point of
+//! (SAE J211-1 Appendix C). The constant k puts the −3 dB point of
 //! the squared response at ≈ CFC/0.6 (F_N).
 //!
 //! **Start and end handling** (§2.3): J211-1 leaves start-up to the user and

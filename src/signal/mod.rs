@@ -2,7 +2,7 @@
 //! ISO-MME folders, resampling onto a uniform grid and SAE J211-1 CFC filtering.
 //!
 //! Processing order follows SAE J211-1 practice (reference
-//! `injury-criteria.md` §1): uniform time base first, then unit conversion,
+//! SAE J211-1; 49 CFR 572.36): uniform time base first, then unit conversion,
 //! then the CFC filter on each measured component, then derived channels.
 
 pub mod cfc;

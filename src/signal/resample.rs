@@ -3,7 +3,7 @@
 //! Simulation output is often written at irregular solver steps; J211-1
 //! filtering and the HIC window search assume a uniform grid, so irregular
 //! records are resampled first, by linear interpolation (reference
-//! `injury-criteria.md` §1, step 1).
+//! SAE J211-1; 49 CFR 572.36, step 1).
 
 use super::{Signal, SignalError};
 

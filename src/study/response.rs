@@ -20,7 +20,7 @@ pub struct Response {
 }
 
 /// HIC15 with the limits the summary uses: 1000 (GTR 9 / UN R127 headform,
-/// injury-criteria.md §11.1) and 700 (FMVSS 208 HIC15, §0 and §3).
+/// UN GTR 9 / UN R127; Euro NCAP PTP) and 700 (FMVSS 208 HIC15, §0 and §3).
 pub const HIC15: Response = Response {
     file: "hic15",
     title: "HIC15",
@@ -31,7 +31,7 @@ pub const HIC15: Response = Response {
         (700.0, "HIC15 700 (FMVSS 208)"),
     ],
 };
-/// Femur resultant force, worse side; 10 kN FMVSS 208 (injury-criteria.md §7.1).
+/// Femur resultant force, worse side; 10 kN FMVSS 208 (FMVSS 208 S6.5).
 pub const FEMUR: Response = Response {
     file: "femur",
     title: "femur force (worse side)",
@@ -39,7 +39,7 @@ pub const FEMUR: Response = Response {
     axis: "femur force (kN)",
     limits: &[(10.0, "10 kN FMVSS 208 femur (reference)")],
 };
-/// Tibia index, worst cell; 1.3 UN R94 / Euro NCAP (injury-criteria.md §9).
+/// Tibia index, worst cell; 1.3 UN R94 / Euro NCAP (UN R94; SAE J1727).
 pub const TIBIA: Response = Response {
     file: "tibia",
     title: "tibia index (worst cell)",

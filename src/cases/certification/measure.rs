@@ -1,5 +1,5 @@
 //! Corridor quantities of each test, from the channels filtered with the
-//! Part 572 channel classes (§572.36; dummy-and-pedestrian-data.md §2):
+//! Part 572 channel classes (§572.36; 49 CFR 572 Subpart E):
 //! head acceleration CFC 1000, neck moments CFC 600, thorax probe and chest
 //! deflection CFC 180, knee probe CFC 600.
 
@@ -154,7 +154,7 @@ pub struct NeckCorridors {
     pub pulse_5g: [f64; 2],
 }
 
-/// §572.33 flexion corridors [V] (dummy-and-pedestrian-data.md §2.2).
+/// §572.33 flexion corridors [V] (49 CFR 572.33).
 pub const FLEXION: NeckCorridors = NeckCorridors {
     sign: 1.0,
     rotation: [64.0, 78.0],
@@ -167,7 +167,7 @@ pub const FLEXION: NeckCorridors = NeckCorridors {
     pulse_5g: [34.0, 42.0],
 };
 
-/// §572.33 extension corridors [V] (dummy-and-pedestrian-data.md §2.2).
+/// §572.33 extension corridors [V] (49 CFR 572.33).
 pub const EXTENSION: NeckCorridors = NeckCorridors {
     sign: -1.0,
     rotation: [81.0, 106.0],
