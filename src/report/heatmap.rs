@@ -37,6 +37,9 @@ pub struct HeatMap {
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub values: Vec<Vec<f64>>,
+    /// A limit (value, label): cells at or below it are marked ✓, above ✗,
+    /// and the boundary between the two is drawn as the limit contour.
+    pub limit: Option<(f64, String)>,
 }
 
 /// The ramp colour at `u` in [0, 1].
@@ -64,6 +67,72 @@ fn check(map: &HeatMap) -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+/// Colour of the limit contour.
+const CONTOUR: RGBColor = RGBColor(220, 0, 0);
+
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<
+        plotters::coord::ranged1d::SegmentedCoord<plotters::coord::types::RangedCoordi32>,
+        plotters::coord::ranged1d::SegmentedCoord<plotters::coord::types::RangedCoordi32>,
+    >,
+>;
+
+/// The limit contour: every cell edge between a cell that meets `limit`
+/// and a neighbour that exceeds it (a stepped line on the grid), labelled
+/// in the legend.
+fn draw_contour<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    map: &HeatMap,
+    limit: f64,
+    label: &str,
+) -> Result<
+    (),
+    plotters::drawing::DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>,
+> {
+    let pass = |i: usize, j: usize| -> Option<bool> {
+        let v = *map.values.get(j)?.get(i)?;
+        v.is_finite().then_some(v <= limit)
+    };
+    let (nx, ny) = (map.x.len(), map.y.len());
+    let mut edges: Vec<[(i32, i32); 2]> = Vec::new();
+    for j in 0..ny {
+        for i in 0..nx {
+            let here = pass(i, j);
+            if i + 1 < nx && here.is_some() && pass(i + 1, j).is_some() && here != pass(i + 1, j) {
+                let x = i as i32 + 1;
+                edges.push([(x, j as i32), (x, j as i32 + 1)]);
+            }
+            if j + 1 < ny && here.is_some() && pass(i, j + 1).is_some() && here != pass(i, j + 1) {
+                let y = j as i32 + 1;
+                edges.push([(i as i32, y), (i as i32 + 1, y)]);
+            }
+        }
+    }
+    let style = CONTOUR.stroke_width(4);
+    let lines = edges.into_iter().map(|[a, b]| {
+        PathElement::new(
+            [
+                (SegmentValue::Exact(a.0), SegmentValue::Exact(a.1)),
+                (SegmentValue::Exact(b.0), SegmentValue::Exact(b.1)),
+            ],
+            style,
+        )
+    });
+    chart
+        .draw_series(lines)?
+        .label(format!("{label}: ✓ meets, ✗ exceeds"))
+        .legend(move |(px, py)| PathElement::new([(px, py), (px + 22, py)], style));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(120, 120, 120))
+        .label_font((FONT, 15))
+        .draw()
 }
 
 /// Draws one map and its colour bar filling `area`.
@@ -123,8 +192,18 @@ fn draw(area: &Area, map: &HeatMap) -> Result<(), String> {
                     Rectangle::new(cell, WHITE.stroke_width(2)),
                 ])
                 .map_err(e)?;
+            let mark = match &map.limit {
+                Some((l, _)) if v.is_finite() => {
+                    if v <= *l {
+                        " ✓"
+                    } else {
+                        " ✗"
+                    }
+                }
+                _ => "",
+            };
             let text = if v.is_finite() {
-                format!("{}", Significant(v))
+                format!("{}{mark}", Significant(v))
             } else {
                 "no value".into()
             };
@@ -142,6 +221,9 @@ fn draw(area: &Area, map: &HeatMap) -> Result<(), String> {
                 )))
                 .map_err(e)?;
         }
+    }
+    if let Some((limit, label)) = &map.limit {
+        draw_contour(&mut chart, map, *limit, label).map_err(e)?;
     }
     let mut scale = ChartBuilder::on(&bar)
         .caption(&map.value_label, (FONT, 18))

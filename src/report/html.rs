@@ -72,7 +72,7 @@ pub enum Section {
         heading: String,
         data: serde_json::Value,
     },
-    /// A paragraph of text.
+    /// Text, one paragraph per line.
     Text { heading: String, text: String },
 }
 
@@ -261,12 +261,11 @@ pub fn render_html(page: &Page) -> String {
                 );
             }
             Section::Text { heading, text } => {
-                let _ = write!(
-                    body,
-                    "<section><h2>{}</h2><p>{}</p></section>",
-                    escape(heading),
-                    escape(text)
-                );
+                let _ = write!(body, "<section><h2>{}</h2>", escape(heading));
+                for line in text.lines() {
+                    let _ = write!(body, "<p class=\"line\">{}</p>", escape(line));
+                }
+                body.push_str("</section>");
             }
         }
     }

@@ -17,6 +17,8 @@ pub struct Series {
     pub label: String,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
+    /// Drawn as separate points (a scatter), not joined.
+    pub points: bool,
 }
 
 /// A band between `lower(x)` and `upper(x)`, drawn filled (a test corridor).
@@ -74,6 +76,18 @@ impl Plot {
             label: label.into(),
             x: x.to_vec(),
             y: y.to_vec(),
+            points: false,
+        });
+        self
+    }
+
+    /// Adds a scatter of separate points (e.g. runs whose other factors differ).
+    pub fn points(mut self, label: &str, x: &[f64], y: &[f64]) -> Self {
+        self.series.push(Series {
+            label: label.into(),
+            x: x.to_vec(),
+            y: y.to_vec(),
+            points: true,
         });
         self
     }

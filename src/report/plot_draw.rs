@@ -282,8 +282,11 @@ fn legend_corner(plot: &Plot, x: Span, y: Span) -> SeriesLabelPosition {
 pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
     let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
     let (x, y) = ranges(plot);
+    // A long title gets a smaller font so that it fits the panel (about 0.55 em a character).
+    let width = area.dim_in_pixel().0 as f64;
+    let size = (0.92 * width / (0.55 * plot.title.chars().count().max(1) as f64)).clamp(14.0, 26.0);
     let mut chart = ChartBuilder::on(area)
-        .caption(&plot.title, (FONT, 26).into_font().style(FontStyle::Bold))
+        .caption(&plot.title, (FONT, size).into_font().style(FontStyle::Bold))
         .margin(16)
         .x_label_area_size(56)
         .y_label_area_size(90)
@@ -387,11 +390,22 @@ pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
             None => run,
         });
         for (k, run) in runs.enumerate() {
-            let drawn = chart.draw_series(LineSeries::new(run, style)).map_err(e)?;
+            let drawn = match s.points {
+                true => chart
+                    .draw_series(run.into_iter().map(|p| Circle::new(p, 5, style.filled())))
+                    .map_err(e)?,
+                false => chart.draw_series(LineSeries::new(run, style)).map_err(e)?,
+            };
             if k == 0 && !s.label.is_empty() {
+                let dot = s.points;
                 drawn
                     .label(&s.label)
-                    .legend(move |(px, py)| PathElement::new([(px, py), (px + 22, py)], style));
+                    .legend(move |(px, py)| -> DynElement<_, _> {
+                        match dot {
+                            true => Circle::new((px + 11, py), 5, style.filled()).into_dyn(),
+                            false => PathElement::new([(px, py), (px + 22, py)], style).into_dyn(),
+                        }
+                    });
             }
         }
     }

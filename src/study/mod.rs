@@ -9,6 +9,7 @@
 pub mod base;
 pub mod merge;
 mod occupant;
+mod page;
 mod pedestrian;
 pub mod plan;
 pub mod plots;
@@ -83,7 +84,7 @@ pub fn keep_study_file(spec: &Spec, out: &Path) -> Result<(), String> {
         .map_err(|e| format!("{}: cannot write: {e}", copy.display()))
 }
 
-/// Writes the response plots and summary.csv of `results` into `out`;
+/// Writes the response plots, summary.csv and report.html of `results` into `out`;
 /// returns the summary lines to print.
 pub fn write_outputs(
     spec: &Spec,
@@ -91,8 +92,11 @@ pub fn write_outputs(
     results: &Results,
     out: &Path,
 ) -> Result<Vec<String>, String> {
-    let mut lines = plots::write(spec, plan, results, out)?;
-    lines.extend(summary::write(spec, plan, results, out)?);
+    let (mut lines, figures) = plots::write(spec, plan, results, out)?;
+    let findings = summary::write(spec, plan, results, out)?;
+    page::write(spec, plan, results, out, figures, &findings)?;
+    lines.extend(findings);
+    lines.push(format!("report: {}", out.join("report.html").display()));
     Ok(lines)
 }
 

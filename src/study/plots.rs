@@ -1,14 +1,29 @@
 //! The response plots of a study: HIC15 against the x factor (a padding
 //! scale) with one line per speed and the 1000/700 limits, femur and tibia
-//! against the same, and a HIC15 heat map when two factors besides speed
-//! vary (one panel per speed) or when exactly two vary.
+//! against the same — a scatter, coloured by speed, for a Latin hypercube,
+//! whose runs differ in every factor and so must not be joined — and a
+//! HIC15 heat map when two factors besides speed vary (one panel per speed)
+//! or when exactly two vary, with the 1000 contour and a pass/fail mark per
+//! cell.
 
 use super::plan::Run;
 use super::response::{layout, number, Layout, Response, FEMUR, HIC15, TIBIA};
 use super::spec::{Design, Levels, Spec};
 use super::table::Results;
-use crate::report::{self, HeatMap, Plot};
+use crate::report::{self, Figure, HeatMap, Plot};
 use std::path::Path;
+
+/// The settings held fixed that a reader needs in a title: ", at speed 30 km/h".
+fn fixed(spec: &Spec) -> String {
+    spec.factors
+        .iter()
+        .filter(|f| !f.varies() && f.name == "speed")
+        .filter_map(|f| match &f.levels {
+            Levels::Discrete(v) => v.first().map(|v| format!(", at {}", f.at(v))),
+            _ => None,
+        })
+        .collect()
+}
 
 /// x-axis label of factor `f`: `frame scale (-)`, `speed (km/h)`.
 fn axis(spec: &Spec, f: usize) -> String {
@@ -28,60 +43,117 @@ fn response_plot(
 ) -> Plot {
     let criteria = results.criteria();
     let x = &spec.factors[layout.x];
+    let scatter = matches!(spec.design, Design::LatinHypercube { .. });
+    let what = match scatter {
+        true => ": one point per run (Latin hypercube)",
+        false => "",
+    };
     let mut p = Plot::new(
-        &format!("{}: {} against {}", spec.base.kind(), r.title, x.name),
+        &format!("{} against {}{what}{}", r.title, x.name, fixed(spec)),
         &axis(spec, layout.x),
         r.axis,
     );
-    for line in &layout.lines {
-        let xs: Vec<f64> = line
-            .runs
+    let curves: Vec<(&str, Vec<f64>, Vec<f64>)> = layout
+        .lines
+        .iter()
+        .map(|line| {
+            let xs = line
+                .runs
+                .iter()
+                .map(|&i| number(&plan[i], layout.x))
+                .collect();
+            let ys = line
+                .runs
+                .iter()
+                .map(|&i| r.value(results, &criteria, i).unwrap_or(f64::NAN))
+                .collect();
+            (line.label.as_str(), xs, ys)
+        })
+        .collect();
+    // Lines that coincide (the factors they differ in do not change this
+    // quantity) are drawn once, and the label says so.
+    let same = |a: &[f64], b: &[f64]| {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-12))
+    };
+    let identical = curves.len() > 1
+        && curves
             .iter()
-            .map(|&i| number(&plan[i], layout.x))
-            .collect();
-        let ys: Vec<f64> = line
-            .runs
-            .iter()
-            .map(|&i| r.value(results, &criteria, i).unwrap_or(f64::NAN))
-            .collect();
-        p = p.series(&line.label, &xs, &ys);
+            .all(|c| same(&c.1, &curves[0].1) && same(&c.2, &curves[0].2));
+    if identical {
+        let label = format!(
+            "all {} lines coincide ({} … {})",
+            curves.len(),
+            curves[0].0,
+            curves[curves.len() - 1].0
+        );
+        return r.limits.iter().fold(
+            p.series(&label, &curves[0].1, &curves[0].2),
+            |p, (y, label)| p.limit(label, *y),
+        );
+    }
+    for (label, xs, ys) in &curves {
+        p = match scatter {
+            true => p.points(label, xs, ys),
+            false => p.series(label, xs, ys),
+        };
     }
     r.limits.iter().fold(p, |p, (y, label)| p.limit(label, *y))
 }
 
 /// Writes hic15.png, femur_tibia.png and (when it applies) hic15_map.png
-/// into `out`; returns what was written or why a plot was left out.
+/// into `out`; returns what was written or why a plot was left out, and the
+/// figures for the study page.
 pub fn write(
     spec: &Spec,
     plan: &[Run],
     results: &Results,
     out: &Path,
-) -> Result<Vec<String>, String> {
+) -> Result<(Vec<String>, Vec<Figure>), String> {
     let Some(layout) = layout(spec, plan) else {
-        return Ok(vec!["plots: none (no numeric factor varies)".into()]);
+        return Ok((
+            vec!["plots: none (no numeric factor varies)".into()],
+            Vec::new(),
+        ));
     };
     let mut notes = Vec::new();
-    let mut put = |name: &str, r: Result<Vec<u8>, report::ReportError>| match r {
-        Ok(_) => notes.push(format!("plot: {}", out.join(name).display())),
+    let mut figures = Vec::new();
+    let mut put = |name: &str, caption: &str, r: Result<Vec<u8>, report::ReportError>| match r {
+        Ok(png) => {
+            notes.push(format!("plot: {}", out.join(name).display()));
+            figures.push(Figure {
+                caption: caption.into(),
+                file: name.into(),
+                png,
+            });
+        }
         Err(e) => notes.push(format!("plot {name} left out: {e}")),
     };
     let hic = response_plot(spec, plan, results, &layout, &HIC15);
-    put("hic15.png", report::write_png(&out.join("hic15.png"), &hic));
+    put(
+        "hic15.png",
+        "HIC15 against the padding factor",
+        report::write_png(&out.join("hic15.png"), &hic),
+    );
     let legs = [FEMUR, TIBIA].map(|r| response_plot(spec, plan, results, &layout, &r));
     put(
         "femur_tibia.png",
+        "Femur force and tibia index against the padding factor",
         report::write_grid_png(&out.join("femur_tibia.png"), &legs, 1),
     );
     match heat_maps(spec, plan, results, &layout) {
         Some(maps) => put(
             "hic15_map.png",
+            "HIC15 over two factors, the 1000 limit contour and a pass/fail mark per cell",
             report::write_heatmap_png(&out.join("hic15_map.png"), &maps, 1),
         ),
         None => notes.push(
             "heat map: none (it needs a factorial study varying two factors, besides speed)".into(),
         ),
     }
-    Ok(notes)
+    Ok((notes, figures))
 }
 
 /// HIC15 over the x factor and the one other varied factor (besides
@@ -147,12 +219,16 @@ fn heat_maps(
         }
         let at = match (p, panel) {
             (Some(s), Some(f)) => {
-                format!(" at {}", spec.factors[f].at(&super::base::Value::Number(s)))
+                format!(
+                    ", at {}",
+                    spec.factors[f].at(&super::base::Value::Number(s))
+                )
             }
-            _ => String::new(),
+            _ => fixed(spec),
         };
         HeatMap {
             title: format!("{}: HIC15{at}", spec.base.kind()),
+            limit: Some((HIC15.limits[0].0, HIC15.limits[0].1.to_string())),
             x_label: axis(spec, layout.x),
             y_label: axis(spec, y),
             value_label: "HIC15 (-)".into(),

@@ -5,11 +5,13 @@
 //! the level where the value crosses the limit, interpolated linearly
 //! between that tested level and the next one with less padding (which
 //! fails the limit). HIC15 findings are printed; all are in summary.csv.
+//! Only a factorial design holds the other factors fixed along a line; a
+//! Latin hypercube varies them all at once, so it gets no such summary.
 
 use super::base::Value;
 use super::plan::Run;
 use super::response::{layout, number, Line, Response, FEMUR, HIC15, TIBIA};
-use super::spec::{Factor, Spec, Target};
+use super::spec::{Design, Factor, Spec, Target};
 use super::table::Results;
 use crate::report::write_atomically;
 use std::path::Path;
@@ -141,7 +143,13 @@ pub fn write(
             Target::Thickness(_) => Some(1.0),
             Target::Setting(_) => None,
         });
+    let hypercube = matches!(spec.design, Design::LatinHypercube { .. });
     match (&layout, sense) {
+        _ if hypercube => print.push(
+            "summary: a Latin hypercube varies every factor at once, so no least padding at \
+             fixed other factors is given (see the scatter plots)"
+                .into(),
+        ),
         (Some(layout), Some(sense)) => {
             let study = Study {
                 plan,
@@ -166,7 +174,9 @@ pub fn write(
     let path = out.join("summary.csv");
     write_atomically(&path, &bytes)
         .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
-    print.push(format!("femur and tibia findings: {}", path.display()));
+    if !hypercube {
+        print.push(format!("femur and tibia findings: {}", path.display()));
+    }
     Ok(print)
 }
 

@@ -74,9 +74,9 @@ fn csv_bytes(rows: impl IntoIterator<Item = Vec<String>>) -> Result<Vec<u8>, Str
     w.into_inner().map_err(|e| e.to_string())
 }
 
-/// Writes `dir/study.csv` (columns: run, every factor, status, every
-/// criterion, error) and `dir/timing.csv` (run, wall_s), atomically.
-pub fn write(dir: &Path, spec: &Spec, plan: &[Run], results: &Results) -> Result<(), String> {
+/// The study table: header (run, factors, status, criteria, error) and one
+/// row per finished run, in plan order.
+pub fn rows(spec: &Spec, plan: &[Run], results: &Results) -> (Vec<String>, Vec<Vec<String>>) {
     let criteria = results.criteria();
     let mut header = vec!["run".to_string()];
     header.extend(spec.factors.iter().map(|f| f.column()));
@@ -104,6 +104,13 @@ pub fn write(dir: &Path, spec: &Spec, plan: &[Run], results: &Results) -> Result
         }
         row
     });
+    (header, rows.collect())
+}
+
+/// Writes `dir/study.csv` (the [`rows`]: run, every factor, status, every
+/// criterion, error) and `dir/timing.csv` (run, wall_s), atomically.
+pub fn write(dir: &Path, spec: &Spec, plan: &[Run], results: &Results) -> Result<(), String> {
+    let (header, rows) = rows(spec, plan, results);
     let put = |name: &str, bytes: Vec<u8>| {
         let path = dir.join(name);
         write_atomically(&path, &bytes)
