@@ -52,6 +52,18 @@ impl Test {
         }
     }
 
+    /// The section of 49 CFR 572 Subpart E that specifies the test.
+    pub fn regulation(self) -> &'static str {
+        match self {
+            Test::HeadDrop => "49 CFR 572.32 head drop",
+            Test::NeckFlexion => "49 CFR 572.33 neck pendulum, flexion",
+            Test::NeckExtension => "49 CFR 572.33 neck pendulum, extension",
+            Test::ThoraxImpact => "49 CFR 572.34 thorax impact",
+            Test::KneeImpact => "49 CFR 572.35(b) knee impact",
+            Test::HipFlexion => "49 CFR 572.35(c) hip joint–femur flexion",
+        }
+    }
+
     /// The test called `name`, if any.
     pub fn from_name(name: &str) -> Option<Test> {
         Test::ALL.into_iter().find(|t| t.name() == name)

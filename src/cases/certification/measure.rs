@@ -125,7 +125,10 @@ pub fn head_drop(ch: &Table) -> Result<Outcome, CertError> {
             x_label: "time (ms)".into(),
             x: t,
             y: res,
-            limits: limits(&[("225 g", 225.0), ("275 g", 275.0)]),
+            limits: limits(&[
+                ("225 g, 49 CFR 572.32", 225.0),
+                ("275 g, 49 CFR 572.32", 275.0),
+            ]),
             window: None,
         }],
     })
@@ -270,7 +273,16 @@ pub fn neck(
                 x_label: "time (ms)".into(),
                 x: t.clone(),
                 y: rot.clone(),
-                limits: limits(&[("min peak", c.rotation[0]), ("max peak", c.rotation[1])]),
+                limits: vec![
+                    (
+                        format!("peak {:.0} deg lower, 49 CFR 572.33", c.rotation[0]),
+                        c.rotation[0],
+                    ),
+                    (
+                        format!("peak {:.0} deg upper, 49 CFR 572.33", c.rotation[1]),
+                        c.rotation[1],
+                    ),
+                ],
                 window: Some((
                     "time of peak".into(),
                     c.rotation_time[0],
@@ -282,7 +294,16 @@ pub fn neck(
                 x_label: "time (ms)".into(),
                 x: t,
                 y: moment.iter().map(|v| c.sign * v).collect(),
-                limits: limits(&[("peak limit", c.moment[0]), ("peak limit", c.moment[1])]),
+                limits: vec![
+                    (
+                        format!("peak {:.1} N·m, 49 CFR 572.33", c.moment[0]),
+                        c.moment[0],
+                    ),
+                    (
+                        format!("peak {:.1} N·m, 49 CFR 572.33", c.moment[1]),
+                        c.moment[1],
+                    ),
+                ],
                 window: Some(("time of peak".into(), c.moment_time[0], c.moment_time[1])),
             },
         ],
@@ -347,7 +368,10 @@ pub fn thorax(ch: &Table, model: &CaseFile) -> Result<Outcome, CertError> {
                 x_label: "sternum deflection (mm)".into(),
                 x: defl.clone(),
                 y: force.clone(),
-                limits: limits(&[("5160 N", 5160.0), ("5894 N", 5894.0)]),
+                limits: limits(&[
+                    ("5160 N, 49 CFR 572.34", 5160.0),
+                    ("5894 N, 49 CFR 572.34", 5894.0),
+                ]),
                 window: Some(("deflection corridor".into(), 63.5, 72.6)),
             },
             Trace {
@@ -355,7 +379,10 @@ pub fn thorax(ch: &Table, model: &CaseFile) -> Result<Outcome, CertError> {
                 x_label: "time (ms)".into(),
                 x: ch.time_ms(),
                 y: defl,
-                limits: limits(&[("63.5 mm", 63.5), ("72.6 mm", 72.6)]),
+                limits: limits(&[
+                    ("63.5 mm, 49 CFR 572.34", 63.5),
+                    ("72.6 mm, 49 CFR 572.34", 72.6),
+                ]),
                 window: None,
             },
         ],
@@ -382,7 +409,10 @@ pub fn knee(ch: &Table, model: &CaseFile) -> Result<Outcome, CertError> {
                 x_label: "time (ms)".into(),
                 x: t.clone(),
                 y: force,
-                limits: limits(&[("4715 N", 4715.0), ("5783 N", 5783.0)]),
+                limits: limits(&[
+                    ("4715 N, 49 CFR 572.35(b)", 4715.0),
+                    ("5783 N, 49 CFR 572.35(b)", 5783.0),
+                ]),
                 window: None,
             },
             Trace {
@@ -443,7 +473,10 @@ pub fn hip_flexion(ch: &Table) -> Result<Outcome, CertError> {
             x_label: "flexion angle (deg)".into(),
             x: angle,
             y: torque,
-            limits: limits(&[("94.9 N.m", 94.9), ("203.4 N.m", 203.4)]),
+            limits: limits(&[
+                ("94.9 N·m, 49 CFR 572.35(c)", 94.9),
+                ("203.4 N·m, 49 CFR 572.35(c)", 203.4),
+            ]),
             window: Some(("203.4 N.m reached".into(), 40.0, 50.0)),
         }],
     })

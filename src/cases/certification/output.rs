@@ -1,9 +1,11 @@
 //! Certification output: the pass/fail table and, per test, `checks.csv`
-//! (every corridor value) and one CSV and one PNG (with its corridor limits
-//! and windows drawn) per filtered trace.
+//! (every corridor value), one CSV and one PNG (with its corridor limits
+//! and windows drawn) per filtered trace, and `report.html` with both.
 
 use super::{Check, Outcome, Trace};
-use crate::report::{write_atomically, write_png, Plot, ReportError};
+use crate::report::{
+    write_atomically, write_html, write_png, Figure, Page, Plot, ReportError, Section, SummaryRow,
+};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -103,6 +105,7 @@ pub fn write_outputs(outcome: &Outcome, dir: &Path) -> Result<(), ReportError> {
         })
     };
     write(&dir.join("checks.csv"), &csv)?;
+    let mut figures = Vec::new();
     for t in &outcome.traces {
         let mut s = format!("{},{}\n", t.x_label, t.name);
         for (x, y) in t.x.iter().zip(&t.y) {
@@ -110,10 +113,72 @@ pub fn write_outputs(outcome: &Outcome, dir: &Path) -> Result<(), ReportError> {
         }
         let stem = file_stem(&t.name);
         write(&dir.join(format!("{stem}.csv")), s.as_bytes())?;
-        write_png(
+        let png = write_png(
             &dir.join(format!("{stem}.png")),
             &plot(outcome.test.name(), t),
         )?;
+        figures.push(Figure {
+            caption: t.name.clone(),
+            file: format!("{stem}.png"),
+            png,
+        });
     }
-    Ok(())
+    write_html(&dir.join("report.html"), &page(outcome, figures))
+}
+
+/// The test's page: what it is, each corridor value judged, the traces.
+fn page(outcome: &Outcome, figures: Vec<Figure>) -> Page {
+    let rows = outcome
+        .checks
+        .iter()
+        .map(|c| {
+            let corridor = match (c.lower.is_finite(), c.upper.is_finite()) {
+                (true, true) => {
+                    format!("corridor {}–{} {}", bound(c.lower), bound(c.upper), c.unit)
+                }
+                (false, true) => format!("at most {} {}", bound(c.upper), c.unit),
+                (true, false) => format!("at least {} {}", bound(c.lower), c.unit),
+                (false, false) => String::new(),
+            };
+            let row = SummaryRow::new(&c.name, c.measured, c.unit)
+                .rating(verdict(c))
+                .note(&format!("{corridor}, {}", outcome.test.regulation()));
+            match c.upper.is_finite() {
+                true => row.limit(c.upper),
+                false => row,
+            }
+        })
+        .collect();
+    Page {
+        title: format!("certification: {}", outcome.test.name()),
+        sections: vec![
+            Section::Facts {
+                heading: "Test".into(),
+                items: vec![
+                    ("test".into(), outcome.test.name().into()),
+                    ("requirement".into(), outcome.test.regulation().into()),
+                    (
+                        "dummy".into(),
+                        "Hybrid III 50th male model (dummies/hybrid3_50m.toml)".into(),
+                    ),
+                    (
+                        "result".into(),
+                        if outcome.pass() { "pass" } else { "FAIL" }.into(),
+                    ),
+                    (
+                        "program".into(),
+                        format!("injury-sim {}", env!("CARGO_PKG_VERSION")),
+                    ),
+                ],
+            },
+            Section::Criteria {
+                heading: "Corridor values".into(),
+                rows,
+            },
+            Section::Figures {
+                heading: "Traces".into(),
+                figures,
+            },
+        ],
+    }
 }
