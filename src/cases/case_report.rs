@@ -58,12 +58,15 @@ pub fn report_date() -> String {
     format!("{y:04}-{m:02}-{d:02}")
 }
 
-/// Writes the charts, `kinematics.png` and `report.html` into `out`
-/// (summary.csv and channels.csv are already there).
+/// Writes `channels.csv`, the charts, `kinematics.png` and `report.html`
+/// into `out` (summary.csv is already there), each file on its own thread.
 pub fn write_case_report(out: &Path, r: CaseReport) -> Result<(), String> {
     let e = |e: report::ReportError| e.to_string();
     let kinematics_title = format!("{}: kinematics", r.title);
-    let (charts, film) = std::thread::scope(|s| {
+    // Every figure on its own thread (plotters' text rendering is the slow part).
+    let channels_path = out.join("channels.csv");
+    let (charts, film, channels) = std::thread::scope(|s| {
+        let channels = s.spawn(|| report::write_channels(&channels_path, &r.recorded.channels));
         let film = s.spawn(|| {
             report::write_kinematics_png(
                 &out.join("kinematics.png"),
@@ -76,16 +79,22 @@ pub fn write_case_report(out: &Path, r: CaseReport) -> Result<(), String> {
             .charts
             .iter()
             .map(|c| {
-                let png = report::write_grid_png(&out.join(c.file), &c.plots, c.columns);
-                png.map(|png| Figure {
-                    caption: c.caption.clone(),
-                    file: c.file.into(),
-                    png,
+                s.spawn(move || {
+                    let png = report::write_grid_png(&out.join(c.file), &c.plots, c.columns);
+                    png.map(|png| Figure {
+                        caption: c.caption.clone(),
+                        file: c.file.into(),
+                        png,
+                    })
                 })
             })
             .collect();
-        (charts, film.join())
+        let charts: Vec<_> = charts.into_iter().map(|h| h.join()).collect();
+        (charts, film.join(), channels.join())
     });
+    channels
+        .map_err(|_| "writing channels.csv panicked".to_string())?
+        .map_err(|e| format!("{}: cannot write: {e}", channels_path.display()))?;
     let film = film.map_err(|_| "drawing kinematics.png panicked".to_string())?;
     let mut figures = vec![Figure {
         caption: "Kinematics filmstrip: side views above, front views below; key events in orange"
@@ -94,6 +103,7 @@ pub fn write_case_report(out: &Path, r: CaseReport) -> Result<(), String> {
         png: film.map_err(e)?,
     }];
     for c in charts {
+        let c = c.map_err(|_| "drawing a figure panicked".to_string())?;
         figures.push(c.map_err(e)?);
     }
     let mut facts = r.facts;

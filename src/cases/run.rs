@@ -1,6 +1,6 @@
 //! Running a generated case file into a report folder: write case.toml,
-//! load, assemble, run (recording kinematics snapshots), write channels.csv.
-//! A run that fails part-way still writes the channels it computed.
+//! load, assemble, run (recording kinematics snapshots). A run that fails
+//! part-way still writes the channels it computed.
 
 use crate::report::{self, Scene, Snapshot, SnapshotRecorder, SNAPSHOT_INTERVAL};
 use crate::simulate::Channels;
@@ -56,8 +56,10 @@ fn belt_segments(system: &assemble::System) -> Vec<(String, String)> {
     out
 }
 
-/// Runs `system`, recording snapshots, and writes `channels.csv` into
-/// `out`; `case` names the case file in errors.
+/// Runs `system`, recording snapshots; `case` names the case file in
+/// errors. A run that fails writes the channels it computed to
+/// `out/channels.csv` before returning the error; a finished run's channels
+/// are written with the rest of the report ([`crate::cases::case_report`]).
 pub fn record(system: &assemble::System, case: &Path, out: &Path) -> Result<Recorded, String> {
     let mut recorder = SnapshotRecorder::new(Scene::of(system), SNAPSHOT_INTERVAL);
     let channels_path = out.join("channels.csv");
@@ -76,7 +78,6 @@ pub fn record(system: &assemble::System, case: &Path, out: &Path) -> Result<Reco
             ));
         }
     };
-    write_channels(&channels)?;
     let snapshots = recorder.finish(&channels);
     Ok(Recorded {
         channels,
@@ -86,8 +87,8 @@ pub fn record(system: &assemble::System, case: &Path, out: &Path) -> Result<Reco
     })
 }
 
-/// Writes `case_toml` as `out/case.toml`, runs it and writes
-/// `out/channels.csv`. Returns the channels and snapshots.
+/// Writes `case_toml` as `out/case.toml` and runs it (see [`record`]).
+/// Returns the channels and snapshots.
 pub fn run_case(case_toml: &str, out: &Path) -> Result<Recorded, String> {
     let system = assemble_case(case_toml, out)?;
     record(&system, &out.join("case.toml"), out)

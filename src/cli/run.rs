@@ -5,7 +5,7 @@ use clap::Args as ClapArgs;
 use injury_sim::cases::case_report::{write_case_report, CaseReport};
 use injury_sim::cases::results::first_contacts;
 use injury_sim::cases::run::record;
-use injury_sim::{assemble, model};
+use injury_sim::{assemble, model, report};
 use std::path::PathBuf;
 
 /// Arguments of `injury-sim run`.
@@ -35,14 +35,19 @@ pub fn execute(args: Args) -> Result<(), String> {
         .unwrap_or_else(|| PathBuf::from("reports").join(&stem));
     let recorded = record(&system, &args.case, &out)?;
     let path = out.join("channels.csv");
-    println!(
-        "wrote {} ({} samples, {} channels)",
-        path.display(),
-        recorded.channels.rows.len(),
-        recorded.channels.names.len() - 1
-    );
-    // Nothing to draw without surfaces.
+    let wrote = || {
+        println!(
+            "wrote {} ({} samples, {} channels)",
+            path.display(),
+            recorded.channels.rows.len(),
+            recorded.channels.names.len() - 1
+        )
+    };
+    // Nothing to draw without surfaces: the channels alone.
     if system.contact.surfaces.is_empty() {
+        report::write_channels(&path, &recorded.channels)
+            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+        wrote();
         return Ok(());
     }
     let events = first_contacts(&recorded.channels, |_| true)?
@@ -67,6 +72,7 @@ pub fn execute(args: Args) -> Result<(), String> {
             events,
         },
     )?;
+    wrote();
     println!("wrote {}", out.join("report.html").display());
     Ok(())
 }

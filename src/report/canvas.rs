@@ -68,7 +68,10 @@ pub fn render_png(
         area.present().map_err(|e| render(e.to_string()))?;
     }
     let mut png = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut png)
+    // Fast deflate with the Sub filter: plots are mostly flat colour, so the
+    // files stay small while encoding takes a fraction of the default's time.
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    PngEncoder::new_with_quality(&mut png, CompressionType::Fast, FilterType::Sub)
         .write_image(&pixels, width, height, image::ColorType::Rgb8)
         .map_err(|e| render(format!("PNG encoding: {e}")))?;
     write_atomically(path, &png).map_err(|e| ReportError::io(path, e))?;

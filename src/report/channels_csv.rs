@@ -2,18 +2,31 @@
 
 use super::atomic::write_atomically;
 use crate::simulate::Channels;
+use std::fmt::Write as _;
 use std::path::Path;
 
 /// Writes the channels as CSV (shortest round-trip decimal of each value, so
-/// the same run gives the same bytes).
+/// the same run gives the same bytes). The header goes through the CSV
+/// writer (quoting where a name needs it); the numbers, which never need
+/// quoting, are formatted straight into one buffer.
 pub fn write_channels(path: &Path, channels: &Channels) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(&channels.names)?;
-    for row in &channels.rows {
-        w.write_record(row.iter().map(|x| x.to_string()))?;
-    }
-    let bytes = w
+    let header = w
         .into_inner()
         .map_err(|e| std::io::Error::other(e.to_string()))?;
+    let width = channels.names.len().max(1);
+    let mut text = String::with_capacity(channels.rows.len() * width * 12);
+    for row in &channels.rows {
+        for (k, x) in row.iter().enumerate() {
+            if k > 0 {
+                text.push(',');
+            }
+            let _ = write!(text, "{x}");
+        }
+        text.push('\n');
+    }
+    let mut bytes = header;
+    bytes.extend_from_slice(text.as_bytes());
     write_atomically(path, &bytes)
 }
