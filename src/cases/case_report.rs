@@ -58,15 +58,21 @@ pub fn report_date() -> String {
     format!("{y:04}-{m:02}-{d:02}")
 }
 
-/// Writes `channels.csv`, the charts, `kinematics.png` and `report.html`
-/// into `out` (summary.csv is already there), each file on its own thread.
+/// Writes `channels.csv`, `kinematics.glb`, the charts, `kinematics.png`
+/// and `report.html` into `out` (summary.csv is already there), the files
+/// on their own threads.
 pub fn write_case_report(out: &Path, r: CaseReport) -> Result<(), String> {
     let e = |e: report::ReportError| e.to_string();
     let kinematics_title = format!("{}: kinematics", r.title);
     // Every figure on its own thread (plotters' text rendering is the slow part).
     let channels_path = out.join("channels.csv");
     let (charts, film, channels) = std::thread::scope(|s| {
-        let channels = s.spawn(|| report::write_channels(&channels_path, &r.recorded.channels));
+        let channels = s.spawn(|| {
+            report::write_channels(&channels_path, &r.recorded.channels)
+                .map_err(|e| format!("{}: cannot write: {e}", channels_path.display()))?;
+            report::write_glb(&out.join("kinematics.glb"), &r.recorded.snapshots)
+                .map_err(|e| e.to_string())
+        });
         let film = s.spawn(|| {
             report::write_kinematics_png(
                 &out.join("kinematics.png"),
@@ -92,9 +98,7 @@ pub fn write_case_report(out: &Path, r: CaseReport) -> Result<(), String> {
         let charts: Vec<_> = charts.into_iter().map(|h| h.join()).collect();
         (charts, film.join(), channels.join())
     });
-    channels
-        .map_err(|_| "writing channels.csv panicked".to_string())?
-        .map_err(|e| format!("{}: cannot write: {e}", channels_path.display()))?;
+    channels.map_err(|_| "writing channels.csv panicked".to_string())??;
     let film = film.map_err(|_| "drawing kinematics.png panicked".to_string())?;
     let mut figures = vec![Figure {
         caption: "Kinematics filmstrip: side views above, front views below; key events in orange"
@@ -118,7 +122,7 @@ pub fn write_case_report(out: &Path, r: CaseReport) -> Result<(), String> {
     facts.push(("report date (UTC)".into(), report_date()));
     facts.push((
         "files".into(),
-        "case.toml (the case file run), channels.csv (every channel, SI), summary.csv (this table), the PNG figures".into(),
+        "case.toml (the case file run), channels.csv (every channel, SI), summary.csv (this table), the PNG figures, kinematics.glb (the motion as glTF 2.0 for Blender and 3-D viewers)".into(),
     ));
     let mut sections = vec![Section::Facts {
         heading: "Case".into(),

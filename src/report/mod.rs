@@ -8,6 +8,7 @@ mod atomic;
 mod canvas;
 mod channels_csv;
 mod error;
+mod gltf;
 mod heatmap;
 mod html;
 mod kinematics;
@@ -21,6 +22,7 @@ pub use animation::animation_json;
 pub use atomic::write_atomically;
 pub use channels_csv::write_channels;
 pub use error::ReportError;
+pub use gltf::write_glb;
 pub use heatmap::{write_heatmap_png, HeatMap};
 pub use html::{escape, render_html, write_html, Cell, Figure, Page, Section};
 pub use kinematics::{
