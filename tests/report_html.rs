@@ -1,8 +1,9 @@
 //! report.html in headless Chromium: each kind of page (pedestrian,
-//! occupant, run) loads without script errors, the slider moves the view,
-//! and the screenshot shows the bodies where channels.csv puts them (the
-//! head CG marker within a pixel of the recorded head_cg channel). Skipped,
-//! with a message, when Chromium is not installed (`.ci/run` installs it).
+//! occupant, run, study, certify) loads without script errors; on the pages
+//! with an animated view the slider moves the view, and the screenshot shows
+//! the bodies where channels.csv puts them (the head CG marker within a pixel
+//! of the recorded head_cg channel). Skipped, with a message, when Chromium
+//! is not installed (`.ci/run` installs it).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -69,6 +70,24 @@ fn head_cg(dir: &Path, time: f64) -> [f64; 3] {
         })
         .unwrap();
     [cx, cy, cz].map(|c| row[c].parse().unwrap())
+}
+
+/// Loads `page` and checks that its scripts ran without errors; returns the DOM.
+fn check_plain_page(chromium: &Path, page: &Path) -> String {
+    let url = format!("file://{}", page.display());
+    let (dom, log) = browser(chromium, &["--dump-dom".into()], &url);
+    assert!(
+        !log.contains("Uncaught") && !log.contains(":ERROR:CONSOLE"),
+        "{}: console errors:\n{log}",
+        page.display()
+    );
+    let errors = element_text(&dom, "pre", "page-errors").expect("the error box");
+    assert!(
+        errors.trim().is_empty(),
+        "{}: page errors: {errors}",
+        page.display()
+    );
+    dom
 }
 
 /// Loads `dir/report.html` at `time`, checks it and returns the time shown.
@@ -184,4 +203,18 @@ fn report_pages_load_move_and_show_the_bodies_where_the_channels_put_them() {
     let drop = dir.path().join("run");
     run(&["run", "cases/examples/head_drop.toml"], &drop);
     check_page(&chromium, &drop, 0.2);
+    let cert = dir.path().join("certify");
+    run(&["certify", "head_drop"], &cert);
+    let dom = check_plain_page(&chromium, &cert.join("head_drop/report.html"));
+    assert!(dom.contains("49 CFR 572.32"));
+    let study = dir.path().join("study.toml");
+    std::fs::write(
+        &study,
+        "base = \"pedestrian\"\n[factors]\nspeed = 20\nduration = 0.08\n[padding.windshield]\nsurfaces = [\"windshield\"]\nscale = [0.5, 1.0]\n",
+    )
+    .unwrap();
+    let out = dir.path().join("study");
+    run(&["study", study.to_str().unwrap(), "--reports"], &out);
+    let dom = check_plain_page(&chromium, &out.join("report.html"));
+    assert!(dom.contains("href=\"runs/0/report.html\""));
 }

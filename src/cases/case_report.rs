@@ -3,6 +3,7 @@
 //! `report.html` — the case in words, the rated criteria, every figure and
 //! the animated view.
 
+use crate::cases::padding::Padding;
 use crate::cases::run::Recorded;
 use crate::report::{self, Event, Figure, Page, Plot, Section, SummaryRow};
 use std::path::Path;
@@ -27,6 +28,18 @@ pub struct CaseReport<'a> {
     pub recorded: &'a Recorded,
     /// Key instants for the filmstrip and the animation's jump buttons.
     pub events: Vec<Event>,
+}
+
+/// The padding layers in words: "windshield ×1 50 mm, …", or "none".
+pub fn padding_text(padding: &[Padding]) -> String {
+    match padding.is_empty() {
+        true => "none".to_string(),
+        false => padding
+            .iter()
+            .map(|p| format!("{} ×{} {:.0} mm", p.surface, p.scale, p.thickness_m * 1e3))
+            .collect::<Vec<_>>()
+            .join(", "),
+    }
 }
 
 /// Days since 1970-01-01 as (year, month, day), proleptic Gregorian

@@ -4,7 +4,7 @@
 //! contacts, belt forces by segment and payout), the kinematics filmstrip and
 //! report.html.
 
-use crate::cases::case_report::{write_case_report, CaseReport, Chart};
+use crate::cases::case_report::{padding_text, write_case_report, CaseReport, Chart};
 use crate::cases::occupant::OccupantCase;
 use crate::cases::occupant_results::{evaluate, femur_corridor_kn, Results};
 use crate::cases::plots::{head_plots, sides, times};
@@ -240,15 +240,6 @@ pub fn events(r: &Results) -> Vec<Event> {
 
 /// The case in words.
 fn facts(case: &OccupantCase) -> Vec<(String, String)> {
-    let padding = match case.padding.is_empty() {
-        true => "none".to_string(),
-        false => case
-            .padding
-            .iter()
-            .map(|p| format!("{} ×{} {:.0} mm", p.surface, p.scale, p.thickness_m * 1e3))
-            .collect::<Vec<_>>()
-            .join(", "),
-    };
     vec![
         (
             "case".into(),
@@ -262,7 +253,7 @@ fn facts(case: &OccupantCase) -> Vec<(String, String)> {
             "crash pulse".into(),
             format!("{:?}", case.pulse).chars().take(160).collect(),
         ),
-        ("padding".into(), padding),
+        ("padding".into(), padding_text(&case.padding)),
         ("simulated time".into(), format!("{} s", case.duration_s)),
     ]
 }

@@ -3,7 +3,7 @@
 //! head impact; femur, tibia and tibia index; knee; pelvis), the kinematics
 //! filmstrip and report.html.
 
-use crate::cases::case_report::{write_case_report, CaseReport, Chart};
+use crate::cases::case_report::{padding_text, write_case_report, CaseReport, Chart};
 use crate::cases::pedestrian::{PedestrianCase, G};
 use crate::cases::pedestrian_results::{evaluate, Results};
 use crate::cases::plots::{head_plots, sides, times};
@@ -150,15 +150,6 @@ pub fn evaluate_case(
 
 /// The case in words.
 fn facts(case: &PedestrianCase) -> Vec<(String, String)> {
-    let padding = match case.padding.is_empty() {
-        true => "none".to_string(),
-        false => case
-            .padding
-            .iter()
-            .map(|p| format!("{} ×{} {:.0} mm", p.surface, p.scale, p.thickness_m * 1e3))
-            .collect::<Vec<_>>()
-            .join(", "),
-    };
     vec![
         (
             "case".into(),
@@ -177,7 +168,7 @@ fn facts(case: &PedestrianCase) -> Vec<(String, String)> {
             format!("{:?}", case.side).to_lowercase(),
         ),
         ("braking".into(), format!("{} g", case.braking_g)),
-        ("padding".into(), padding),
+        ("padding".into(), padding_text(&case.padding)),
         (
             "simulated time".into(),
             format!("up to {} s", case.duration_s),

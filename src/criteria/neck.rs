@@ -78,10 +78,7 @@ pub fn nij(
     c: NijCritical,
     d: f64,
 ) -> Result<Nij, CriteriaError> {
-    check_same_grid("Nij (Fx, Fz, My)", &[fx, fz, my])?;
-    for s in [fx, fz, my] {
-        check_finite(s)?;
-    }
+    check_inputs(fx, fz, my)?;
     let mut best = Nij {
         value: 0.0,
         time: fz.t0,
@@ -107,14 +104,17 @@ pub fn nij_series(
     c: NijCritical,
     d: f64,
 ) -> Result<Signal, CriteriaError> {
-    check_same_grid("Nij (Fx, Fz, My)", &[fx, fz, my])?;
-    for s in [fx, fz, my] {
-        check_finite(s)?;
-    }
+    check_inputs(fx, fz, my)?;
     let values = (0..fz.len())
         .map(|k| nij_at(fx.values[k], fz.values[k], my.values[k], c, d).1)
         .collect();
     Ok(Signal::new(fz.t0, fz.dt, values))
+}
+
+/// Fx, Fz and My on one time grid, all finite.
+fn check_inputs(fx: &Signal, fz: &Signal, my: &Signal) -> Result<(), CriteriaError> {
+    check_same_grid("Nij (Fx, Fz, My)", &[fx, fz, my])?;
+    [fx, fz, my].into_iter().try_for_each(check_finite)
 }
 
 /// The mode and Nij of one sample: Fz (N), the moment about the occipital

@@ -6,7 +6,7 @@
 
 use super::atomic::write_atomically;
 use super::error::ReportError;
-use super::summary::SummaryRow;
+use super::summary::{short, SummaryRow};
 use base64::Engine;
 use std::fmt::Write;
 use std::path::Path;
@@ -114,18 +114,6 @@ fn rating_class(rating: &str) -> &'static str {
         "red" | "exceeded" | "fail" | "failed" | "poor" => "r-red",
         _ => "r-none",
     }
-}
-
-/// Four significant digits.
-fn short(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return x.to_string();
-    }
-    let magnitude = x.abs().log10().floor() as i32;
-    if !(-4..6).contains(&magnitude) {
-        return format!("{x:.3e}");
-    }
-    format!("{x:.*}", (3 - magnitude).max(0) as usize)
 }
 
 fn criteria(out: &mut String, rows: &[SummaryRow]) {

@@ -90,7 +90,7 @@ pub fn write_summary_csv(path: &Path, rows: &[SummaryRow]) -> Result<(), ReportE
 }
 
 /// Four significant digits, without exponent for everyday magnitudes.
-fn short(x: f64) -> String {
+pub(crate) fn short(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return x.to_string();
     }
