@@ -239,7 +239,16 @@ fn ranges(plot: &Plot) -> (Span, Span) {
     } else {
         x.padded(0.02)
     };
-    (x, y.padded(0.08))
+    // Room at the top for the shaded intervals' lanes.
+    let y = y.padded(0.08);
+    let lanes = 0.03 * plot.shades.len() as f64 * (y.hi - y.lo);
+    (
+        x,
+        Span {
+            lo: y.lo,
+            hi: y.hi + lanes,
+        },
+    )
 }
 
 /// Whether a limit at `y` is drawn on the axis of data spanning `data`:
@@ -341,8 +350,14 @@ pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
         }
     }
     let mut off_scale = Vec::new();
+    // An unlabelled limit (e.g. the −15° mirror of +15°) keeps the style of
+    // the labelled one before it.
+    let mut protocol = "";
     for l in plot.limits.iter().filter(|l| l.y.is_finite()) {
-        let style = limit_style(&l.label);
+        if !l.label.is_empty() {
+            protocol = &l.label;
+        }
+        let style = limit_style(protocol);
         if l.y < y.lo || l.y > y.hi {
             let arrow = if l.y > y.hi { "↑" } else { "↓" };
             off_scale.push((format!("{arrow} {} (off scale)", l.label), style.colour));
