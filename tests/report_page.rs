@@ -141,3 +141,26 @@ fn scatter_series_are_points_not_lines() {
     assert!(d > 150 && d < 600, "dots {d}");
     assert!(l > d, "line {l} vs dots {d}");
 }
+
+#[test]
+fn every_plot_png_has_an_svg_beside_it_with_the_same_text() {
+    let t = [0.0, 0.01, 0.02];
+    let path = out("page_svg.png");
+    write_png(
+        &path,
+        &Plot::new("knee lateral bending", "time (s)", "angle (deg)")
+            .series("left (struck)", &t, &[0.0, 20.0, 5.0])
+            .limit("±15° EEVC WG17 legform", 15.0),
+    )
+    .unwrap();
+    let svg = std::fs::read_to_string(path.with_extension("svg")).unwrap();
+    assert!(svg.starts_with("<svg"), "{}", &svg[..60.min(svg.len())]);
+    for text in [
+        "knee lateral bending",
+        "time (s)",
+        "left (struck)",
+        "±15° EEVC WG17 legform",
+    ] {
+        assert!(svg.contains(text), "{text}");
+    }
+}

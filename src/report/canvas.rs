@@ -49,6 +49,29 @@ fn register_fonts() -> Result<(), String> {
         .ok_or_else(|| "the embedded DejaVu font could not be loaded".to_string())
 }
 
+/// Renders a `width × height` vector image with `draw` on a white
+/// background and writes it to `path` as SVG, atomically.
+pub fn render_svg(
+    path: &Path,
+    (width, height): (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+) -> Result<(), ReportError> {
+    let render = |message: String| ReportError::Render {
+        path: path.to_path_buf(),
+        message,
+    };
+    // Text is measured with the embedded font even though SVG names it.
+    register_fonts().map_err(render)?;
+    let mut text = String::new();
+    {
+        let area = SVGBackend::with_string(&mut text, (width, height)).into_drawing_area();
+        area.fill(&WHITE).map_err(|e| render(e.to_string()))?;
+        draw(&area).map_err(render)?;
+        area.present().map_err(|e| render(e.to_string()))?;
+    }
+    write_atomically(path, text.as_bytes()).map_err(|e| ReportError::io(path, e))
+}
+
 /// Renders a `width × height` image with `draw` on a white background, then
 /// writes it to `path` as PNG, atomically; returns the PNG bytes.
 pub fn render_png(

@@ -2,9 +2,11 @@
 //! limits (dashed horizontal lines) and shaded x-intervals (e.g. the HIC
 //! window).
 
-use super::canvas::render_png;
+use super::canvas::{render_png, render_svg};
 use super::error::ReportError;
 use super::plot_draw::{check, draw_plot};
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, DrawingBackend};
 use std::path::Path;
 
 /// Size of one plot (one panel of a grid), pixels.
@@ -129,7 +131,7 @@ impl Plot {
     }
 }
 
-/// Writes `plot` as a 1000×600 PNG (atomically). A plot without any finite
+/// Writes `plot` as a 1000×600 PNG and an SVG beside it (atomically). A plot without any finite
 /// point in its series or corridors, or with x and y of different lengths,
 /// is an error. Returns the PNG bytes.
 pub fn write_png(path: &Path, plot: &Plot) -> Result<Vec<u8>, ReportError> {
@@ -137,7 +139,8 @@ pub fn write_png(path: &Path, plot: &Plot) -> Result<Vec<u8>, ReportError> {
 }
 
 /// Writes `plots` as one PNG of panels of 1000×600, `columns` wide (rows
-/// fill up as needed), atomically. Returns the PNG bytes.
+/// fill up as needed), and the same as SVG beside it (`.svg`), atomically.
+/// Returns the PNG bytes.
 pub fn write_grid_png(path: &Path, plots: &[Plot], columns: usize) -> Result<Vec<u8>, ReportError> {
     let invalid = |title: &str, reason: String| ReportError::Data {
         path: path.to_path_buf(),
@@ -153,11 +156,21 @@ pub fn write_grid_png(path: &Path, plots: &[Plot], columns: usize) -> Result<Vec
     let columns = columns.clamp(1, plots.len());
     let rows = plots.len().div_ceil(columns);
     let size = (PLOT_SIZE.0 * columns as u32, PLOT_SIZE.1 * rows as u32);
-    render_png(path, size, |area| {
-        let panels = area.split_evenly((rows, columns));
-        plots
-            .iter()
-            .zip(&panels)
-            .try_for_each(|(plot, panel)| draw_plot(panel, plot))
-    })
+    render_svg(&path.with_extension("svg"), size, |area| {
+        draw_grid(area, plots, (rows, columns))
+    })?;
+    render_png(path, size, |area| draw_grid(area, plots, (rows, columns)))
+}
+
+/// Draws `plots` into `area` split into `rows × columns` panels.
+fn draw_grid<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plots: &[Plot],
+    grid: (usize, usize),
+) -> Result<(), String> {
+    let panels = area.split_evenly(grid);
+    plots
+        .iter()
+        .zip(&panels)
+        .try_for_each(|(plot, panel)| draw_plot(panel, plot))
 }

@@ -2,8 +2,9 @@
 //! layers (shades, corridors, limits, series) and a legend placed where the
 //! curves leave room.
 
-use super::canvas::{colour, Area, FONT};
+use super::canvas::{colour, FONT};
 use super::plot::{Corridor, Plot, Series};
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
@@ -288,7 +289,10 @@ fn legend_corner(plot: &Plot, x: Span, y: Span) -> SeriesLabelPosition {
 }
 
 /// Draws `plot` (already [`check`]ed) filling `area`.
-pub fn draw_plot(area: &Area, plot: &Plot) -> Result<(), String> {
+pub fn draw_plot<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plot: &Plot,
+) -> Result<(), String> {
     let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
     let (x, y) = ranges(plot);
     // A long title gets a smaller font so that it fits the panel (about 0.55 em a character).
