@@ -1,19 +1,16 @@
 //! Injury results of a pedestrian run: head criteria and the surface the
 //! head hit, the order of contacts, leg, knee and pelvis loads, each with its
-//! limit and rating (limits: injury-criteria.md §3, §9, §11; failure values:
-//! dummy-and-pedestrian-data.md §3.5, KERRIGAN-2003 and LLMS).
+//! limit and rating (limits: FMVSS 208 S6.2; UN R94; SAE J1727; UN GTR 9; EEVC WG17; failure values:
+//! Kerrigan et al. 2003 and the LLMS knee study).
 
 use super::pedestrian::G;
-use super::results::{energy_balance, force, peak, rated, Row, Table};
+use super::results::{energy_balance, first_contacts, force, peak, rated, Row, Table};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
 use crate::criteria::rating::Band;
-use crate::criteria::tibia::{tibia_index, HYBRID3_50M};
+use crate::criteria::tibia::{tibia_index_series, HYBRID3_50M};
 use crate::criteria::{hic, Hic};
 use crate::signal::{Cfc, Signal};
 use crate::simulate::Channels;
-
-/// Contact force above which a contact counts as touching, N.
-pub const TOUCH_N: f64 = 10.0;
 
 /// First touch of one `[[contact]]` group: (group name, time s).
 pub type Event = (String, f64);
@@ -29,11 +26,17 @@ pub struct Results {
     pub hic15: Hic,
     pub hic36: Hic,
     /// Time histories for the plots, [left, right]: femur resultant force
-    /// (kN), upper tibia lateral force (kN), knee bending (deg) and shear (mm).
+    /// (kN) and bending moment (N·m), upper tibia lateral force (kN), knee
+    /// bending (deg) and shear (mm).
     pub femur_kn: Vec<Signal>,
+    pub femur_moment_nm: Vec<Signal>,
     pub tibia_lateral_kn: Vec<Signal>,
     pub knee_bending_deg: Vec<Signal>,
     pub knee_shear_mm: Vec<Signal>,
+    /// Tibia index per load cell: ("upper left", TI(t)), …
+    pub tibia_index: Vec<(String, Signal)>,
+    /// Resultant of the pelvis contact forces, kN.
+    pub pelvis_kn: Signal,
 }
 
 /// Computes the results; `vehicle_speed(t)` is the vehicle's x velocity, m/s.
@@ -47,14 +50,7 @@ pub fn evaluate(
         .map_err(|e| e.to_string())?;
     let hic15 = hic(&head_g, HIC15_WINDOW).map_err(|e| format!("HIC15: {e}"))?;
     let hic36 = hic(&head_g, HIC36_WINDOW).map_err(|e| format!("HIC36: {e}"))?;
-    let mut events = Vec::new();
-    for name in t.groups().into_iter().filter(|n| !n.ends_with("_road")) {
-        let f = t.signal(&format!("{name}_f"))?;
-        if let Some(k) = f.values.iter().position(|&v| v > TOUCH_N) {
-            events.push((name, f.time(k)));
-        }
-    }
-    events.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let events = first_contacts(channels, |n| !n.ends_with("_road"))?;
     let band = Band::headform(hic15.value);
     let mut rows = vec![
         Row {
@@ -62,18 +58,33 @@ pub fn evaluate(
             value: hic15.value,
             unit: "",
             time: Some(hic15.t1),
-            limit: Some((1000.0, "GTR 9 / UN R127 headform (injury-criteria.md §11.1); Euro NCAP bands 650/1000/1350/1700")),
-            rating: format!("{} (t1 {:.4} s, t2 {:.4} s)", band.name(), hic15.t1, hic15.t2),
+            limit: Some((
+                1000.0,
+                "UN GTR 9 / UN R127 adult headform limit; Euro NCAP PTP bands 650/1000/1350/1700",
+            )),
+            rating: format!(
+                "{} (t1 {:.4} s, t2 {:.4} s)",
+                band.name(),
+                hic15.t1,
+                hic15.t2
+            ),
         },
         Row {
             criterion: "HIC36".into(),
             value: hic36.value,
             unit: "",
             time: Some(hic36.t1),
-            limit: Some((1000.0, "tolerable HIC of the seed study (seed-paper-data.md §5)")),
+            limit: Some((
+                1000.0,
+                "tolerable HIC of the seed study (Mukherjee, Mohan & Gawade 2007)",
+            )),
             rating: format!(
                 "{} (t1 {:.4} s, t2 {:.4} s)",
-                if hic36.value <= 1000.0 { "met" } else { "exceeded" },
+                if hic36.value <= 1000.0 {
+                    "met"
+                } else {
+                    "exceeded"
+                },
                 hic36.t1,
                 hic36.t2
             ),
@@ -85,12 +96,13 @@ pub fn evaluate(
         "g",
         (
             80.0,
-            "Euro NCAP 3 ms lower limit, occupant (injury-criteria.md §10)",
+            "Euro NCAP AOP head 3 ms lower limit (occupant reference)",
         ),
     ));
     rows.push(head_impact(&t, &events, &vehicle_speed)?);
     let (mut femur_kn, mut tibia_lateral_kn, mut knee_bending_deg, mut knee_shear_mm) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut femur_moment_nm, mut tibia_index) = (Vec::new(), Vec::new());
     for side in ["left", "right"] {
         let femur_m = Signal::resultant(&[
             t.filtered(&format!("femur_{side}_mx"), Cfc::C600)?,
@@ -103,16 +115,17 @@ pub fn evaluate(
             format!("femur force {side}"),
             peak(&femur_f, |v| v / 1000.0),
             "kN",
-            (
-                10.0,
-                "FMVSS 208 axial femur limit, a reference only (injury-criteria.md §7.1)",
-            ),
+            (10.0, "FMVSS 208 S6.5 axial femur limit, a reference only"),
         ));
+        femur_moment_nm.push(femur_m.clone());
         rows.push(rated(
             format!("femur bending moment {side}"),
             peak(&femur_m, |v| v),
             "N.m",
-            (382.0, "femur lateral failure 382 ± 103 N·m (KERRIGAN-2003)"),
+            (
+                382.0,
+                "femur lateral failure 382 ± 103 N·m (Kerrigan et al. 2003)",
+            ),
         ));
         for cell in ["upper", "lower"] {
             let n = format!("tibia_{cell}_{side}");
@@ -126,10 +139,7 @@ pub fn evaluate(
                 format!("tibia force {cell} {side}"),
                 peak(&f, |v| v / 1000.0),
                 "kN",
-                (
-                    8.0,
-                    "tibia compression, UN R94 / Euro NCAP lower limit (injury-criteria.md §9)",
-                ),
+                (8.0, "tibia compression, UN R94 / Euro NCAP AOP lower limit"),
             ));
             let fy = t.filtered(&format!("{n}_fy"), Cfc::C600)?;
             if cell == "upper" {
@@ -139,16 +149,19 @@ pub fn evaluate(
                 format!("tibia lateral force {cell} {side}"),
                 peak(&fy, |v| v.abs() / 1000.0),
                 "kN",
-                (8.0, "impact (shear) load; no lateral limit in the references, shown against the compression limit (injury-criteria.md §9)"),
+                (8.0, "impact (shear) load; no lateral limit in the references, shown against the UN R94 compression limit"),
             ));
-            let ti = tibia_index(&mx, &my, &fz, HYBRID3_50M, false).map_err(|e| e.to_string())?;
+            let ti =
+                tibia_index_series(&mx, &my, &fz, HYBRID3_50M, false).map_err(|e| e.to_string())?;
+            let ti_peak = peak(&ti, |v| v);
+            tibia_index.push((format!("{side} {cell}"), ti));
             rows.push(rated(
                 format!("tibia index {cell} {side}"),
-                (ti.value, ti.time),
+                ti_peak,
                 "",
                 (
                     1.3,
-                    "UN R94 (injury-criteria.md §9), HIII 50th critical values, all samples",
+                    "UN R94; SAE J1727; HIII 50th critical values, all samples",
                 ),
             ));
         }
@@ -160,7 +173,7 @@ pub fn evaluate(
             "deg",
             (
                 15.0,
-                "EEVC WG17 legform (injury-criteria.md §11.2); ligament failure ≈ 16°",
+                "EEVC WG17 legform; ligament failure ≈ 16° (LLMS knee study)",
             ),
         ));
         let shear = t.filtered(&format!("knee_shear_{side}_q0"), Cfc::C180)?;
@@ -171,7 +184,7 @@ pub fn evaluate(
             "mm",
             (
                 6.0,
-                "EEVC / GTR 9 legform (injury-criteria.md §11.2); ligament failure ≈ 15 mm",
+                "EEVC WG17 / UN GTR 9 legform; ligament failure ≈ 15 mm (LLMS knee study)",
             ),
         ));
     }
@@ -182,7 +195,7 @@ pub fn evaluate(
         "kN",
         (
             5.0,
-            "Euro NCAP upper legform sum of forces, higher limit (injury-criteria.md §11.2)",
+            "Euro NCAP PTP upper legform sum of forces, higher limit",
         ),
     ));
     rows.push(energy_balance(&t)?);
@@ -196,6 +209,9 @@ pub fn evaluate(
         tibia_lateral_kn,
         knee_bending_deg,
         knee_shear_mm,
+        femur_moment_nm,
+        tibia_index,
+        pelvis_kn: pelvis.map(|v| v / 1000.0),
     })
 }
 

@@ -49,13 +49,36 @@ fn register_fonts() -> Result<(), String> {
         .ok_or_else(|| "the embedded DejaVu font could not be loaded".to_string())
 }
 
+/// Renders a `width × height` vector image with `draw` on a white
+/// background and writes it to `path` as SVG, atomically.
+pub fn render_svg(
+    path: &Path,
+    (width, height): (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+) -> Result<(), ReportError> {
+    let render = |message: String| ReportError::Render {
+        path: path.to_path_buf(),
+        message,
+    };
+    // Text is measured with the embedded font even though SVG names it.
+    register_fonts().map_err(render)?;
+    let mut text = String::new();
+    {
+        let area = SVGBackend::with_string(&mut text, (width, height)).into_drawing_area();
+        area.fill(&WHITE).map_err(|e| render(e.to_string()))?;
+        draw(&area).map_err(render)?;
+        area.present().map_err(|e| render(e.to_string()))?;
+    }
+    write_atomically(path, text.as_bytes()).map_err(|e| ReportError::io(path, e))
+}
+
 /// Renders a `width × height` image with `draw` on a white background, then
-/// writes it to `path` as PNG, atomically.
+/// writes it to `path` as PNG, atomically; returns the PNG bytes.
 pub fn render_png(
     path: &Path,
     (width, height): (u32, u32),
     draw: impl FnOnce(&Area) -> Result<(), String>,
-) -> Result<(), ReportError> {
+) -> Result<Vec<u8>, ReportError> {
     let render = |message: String| ReportError::Render {
         path: path.to_path_buf(),
         message,
@@ -68,8 +91,12 @@ pub fn render_png(
         area.present().map_err(|e| render(e.to_string()))?;
     }
     let mut png = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut png)
+    // Fast deflate with the Sub filter: plots are mostly flat colour, so the
+    // files stay small while encoding takes a fraction of the default's time.
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    PngEncoder::new_with_quality(&mut png, CompressionType::Fast, FilterType::Sub)
         .write_image(&pixels, width, height, image::ColorType::Rgb8)
         .map_err(|e| render(format!("PNG encoding: {e}")))?;
-    write_atomically(path, &png).map_err(|e| ReportError::io(path, e))
+    write_atomically(path, &png).map_err(|e| ReportError::io(path, e))?;
+    Ok(png)
 }

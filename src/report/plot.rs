@@ -2,9 +2,11 @@
 //! limits (dashed horizontal lines) and shaded x-intervals (e.g. the HIC
 //! window).
 
-use super::canvas::render_png;
+use super::canvas::{render_png, render_svg};
 use super::error::ReportError;
 use super::plot_draw::{check, draw_plot};
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, DrawingBackend};
 use std::path::Path;
 
 /// Size of one plot (one panel of a grid), pixels.
@@ -17,6 +19,8 @@ pub struct Series {
     pub label: String,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
+    /// Drawn as separate points (a scatter), not joined.
+    pub points: bool,
 }
 
 /// A band between `lower(x)` and `upper(x)`, drawn filled (a test corridor).
@@ -53,6 +57,8 @@ pub struct Plot {
     pub corridors: Vec<Corridor>,
     pub limits: Vec<Limit>,
     pub shades: Vec<Shade>,
+    /// A fixed x range (a zoom), or `None` to fit the data.
+    pub x_range: Option<(f64, f64)>,
 }
 
 impl Plot {
@@ -72,6 +78,18 @@ impl Plot {
             label: label.into(),
             x: x.to_vec(),
             y: y.to_vec(),
+            points: false,
+        });
+        self
+    }
+
+    /// Adds a scatter of separate points (e.g. runs whose other factors differ).
+    pub fn points(mut self, label: &str, x: &[f64], y: &[f64]) -> Self {
+        self.series.push(Series {
+            label: label.into(),
+            x: x.to_vec(),
+            y: y.to_vec(),
+            points: true,
         });
         self
     }
@@ -96,6 +114,12 @@ impl Plot {
         self
     }
 
+    /// Shows only `lo..hi` of x (a zoom); y fits the data inside it.
+    pub fn x_range(mut self, lo: f64, hi: f64) -> Self {
+        self.x_range = Some((lo, hi));
+        self
+    }
+
     /// Adds a shaded x-interval.
     pub fn shade(mut self, label: &str, x0: f64, x1: f64) -> Self {
         self.shades.push(Shade {
@@ -107,16 +131,17 @@ impl Plot {
     }
 }
 
-/// Writes `plot` as a 1000×600 PNG (atomically). A plot without any finite
+/// Writes `plot` as a 1000×600 PNG and an SVG beside it (atomically). A plot without any finite
 /// point in its series or corridors, or with x and y of different lengths,
-/// is an error.
-pub fn write_png(path: &Path, plot: &Plot) -> Result<(), ReportError> {
+/// is an error. Returns the PNG bytes.
+pub fn write_png(path: &Path, plot: &Plot) -> Result<Vec<u8>, ReportError> {
     write_grid_png(path, std::slice::from_ref(plot), 1)
 }
 
 /// Writes `plots` as one PNG of panels of 1000×600, `columns` wide (rows
-/// fill up as needed), atomically.
-pub fn write_grid_png(path: &Path, plots: &[Plot], columns: usize) -> Result<(), ReportError> {
+/// fill up as needed), and the same as SVG beside it (`.svg`), atomically.
+/// Returns the PNG bytes.
+pub fn write_grid_png(path: &Path, plots: &[Plot], columns: usize) -> Result<Vec<u8>, ReportError> {
     let invalid = |title: &str, reason: String| ReportError::Data {
         path: path.to_path_buf(),
         title: title.into(),
@@ -131,11 +156,21 @@ pub fn write_grid_png(path: &Path, plots: &[Plot], columns: usize) -> Result<(),
     let columns = columns.clamp(1, plots.len());
     let rows = plots.len().div_ceil(columns);
     let size = (PLOT_SIZE.0 * columns as u32, PLOT_SIZE.1 * rows as u32);
-    render_png(path, size, |area| {
-        let panels = area.split_evenly((rows, columns));
-        plots
-            .iter()
-            .zip(&panels)
-            .try_for_each(|(plot, panel)| draw_plot(panel, plot))
-    })
+    render_svg(&path.with_extension("svg"), size, |area| {
+        draw_grid(area, plots, (rows, columns))
+    })?;
+    render_png(path, size, |area| draw_grid(area, plots, (rows, columns)))
+}
+
+/// Draws `plots` into `area` split into `rows × columns` panels.
+fn draw_grid<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plots: &[Plot],
+    grid: (usize, usize),
+) -> Result<(), String> {
+    let panels = area.split_evenly(grid);
+    plots
+        .iter()
+        .zip(&panels)
+        .try_for_each(|(plot, panel)| draw_plot(panel, plot))
 }

@@ -210,7 +210,7 @@ pub fn write_run(
             ),
         ),
     ];
-    write_grid_png(&dir.join("steer_roll.png"), &steer_roll, 2)
+    write_grid_png(&dir.join("steer_roll.png"), &steer_roll, 2).map(|_| ())
 }
 
 fn write_csv(path: &Path, header: &[&str], rows: Vec<Vec<String>>) -> Result<(), ReportError> {
