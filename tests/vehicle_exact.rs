@@ -2,7 +2,8 @@
 //! static loads, equilibrium, rigid and compliant lift thresholds, roll
 //! gradient and load transfer, braking in a turn, tilt table, linear yaw
 //! gain, controller identities, coast-down, steer waveforms, magic-formula
-//! identities, tip-over angle, heave/pitch frequencies and energy.
+//! identities, tip-over angle and critical roll rate, yaw-mode frequency
+//! and damping, heave/pitch frequencies and energy.
 
 use injury_sim::vehicle::body::{forward_speed, orientation, Loading, Plant};
 use injury_sim::vehicle::controller::rear_torques;
@@ -10,7 +11,7 @@ use injury_sim::vehicle::run::{rk4, simulate, RunOptions};
 use injury_sim::vehicle::steer::Program;
 use injury_sim::vehicle::tyre::{combined_lateral, pey1_for_peak, MagicFormula};
 use injury_sim::vehicle::{DynamicsFile, Manoeuvre, Scenario, SteerScale, Vehicle, Wheel};
-use nalgebra::{Unit, UnitQuaternion, Vector3};
+use nalgebra::{Matrix2, Unit, UnitQuaternion, Vector2, Vector3};
 
 const G: f64 = 9.81;
 
@@ -334,6 +335,19 @@ fn e7_tilt_table_lifts_at_the_rigid_threshold_without_sliding() {
     );
 }
 
+/// Rigid vehicle with linear tyres and no rolling resistance, Ky = 8120 N/rad
+/// on every tyre at the 0-p static loads (1198.3 N front, 1120.1 N rear: x
+/// and 1/x about the peak of the MF load curve, so both give the same Ky).
+fn constant_ky_tyres() -> DynamicsFile {
+    let mut f = linear_tyres(rigid(file()));
+    f.tyre.rolling_resistance = 0.0;
+    f.tyre.fz0_n = (1198.3f64 * 1120.1).sqrt();
+    f.tyre.pky2 = 1.0;
+    let x = 1198.3 / f.tyre.fz0_n;
+    f.tyre.pky1 = 8120.0 / (f.tyre.fz0_n * 2.0 * x / (1.0 + x * x));
+    f
+}
+
 #[test]
 fn e8_linear_yaw_gain_matches_the_two_degree_of_freedom_model() {
     // Load-proportional tyres (Ky = 7 Fz): understeer gradient exactly 0, r/δ = V/L.
@@ -343,13 +357,7 @@ fn e8_linear_yaw_gain_matches_the_two_degree_of_freedom_model() {
     prop.tyre.rolling_resistance = 0.0;
     prop.tyre.pky2 = 1e6;
     prop.tyre.pky1 = 3.5e6;
-    // Constant Ky = 8120 N/rad on every tyre (at the peak of the MF load curve).
-    let mut constant = linear_tyres(rigid(file()));
-    constant.tyre.rolling_resistance = 0.0;
-    constant.tyre.fz0_n = (1198.3f64 * 1120.1).sqrt();
-    constant.tyre.pky2 = 1.0;
-    let x = 1198.3 / constant.tyre.fz0_n;
-    constant.tyre.pky1 = 8120.0 / (constant.tyre.fz0_n * 2.0 * x / (1.0 + x * x));
+    let constant = constant_ky_tyres();
     let (m, a, b, l) = (350.5, 1.303, 0.697, 2.0);
     let k_constant = (m / l) * (b / 8120.0 - a / 16240.0);
     for (f, k) in [(&prop, 0.0), (&constant, k_constant)] {
@@ -375,6 +383,105 @@ fn e8_linear_yaw_gain_matches_the_two_degree_of_freedom_model() {
         }
     }
     close(k_constant, 0.982e-3, 0.002, "K constant-Ky tyres");
+}
+
+/// ω_n and ζ of a 2×2 linear system identified from its samples `x` taken
+/// every `dt`: Φ = exp(A·dt) by least squares (x_{k+1} = Φ·x_k), then
+/// det A = λ1·λ2 and trace A = λ1 + λ2 = ln(det Φ)/dt, with λ = ln μ/dt for
+/// the eigenvalues μ of Φ (real or a complex pair).
+fn natural_frequency_and_damping(x: &[Vector2<f64>], dt: f64) -> (f64, f64) {
+    let (mut xx, mut yx) = (Matrix2::zeros(), Matrix2::zeros());
+    for w in x.windows(2) {
+        xx += w[0] * w[0].transpose();
+        yx += w[1] * w[0].transpose();
+    }
+    let phi = yx * xx.try_inverse().unwrap();
+    let (tr, det) = (phi.trace(), phi.determinant());
+    let disc = tr * tr - 4.0 * det;
+    let omega_sq = if disc >= 0.0 {
+        let (m1, m2) = ((tr + disc.sqrt()) / 2.0, (tr - disc.sqrt()) / 2.0);
+        m1.ln() * m2.ln() / (dt * dt)
+    } else {
+        let angle = (-disc).sqrt().atan2(tr);
+        ((0.5 * det.ln()).powi(2) + angle * angle) / (dt * dt)
+    };
+    let omega = omega_sq.sqrt();
+    (omega, -det.ln() / dt / (2.0 * omega))
+}
+
+#[test]
+fn e8_yaw_mode_frequency_and_damping_match_the_two_degree_of_freedom_model() {
+    // Same vehicle as the constant-Ky case of the yaw-gain test, coasting
+    // straight (controller off, no rolling resistance, no steer), released
+    // with a yaw-rate perturbation of 0.01 rad/s (slip angles ≤ 2 mrad: linear).
+    let f = constant_ky_tyres();
+    let v = vehicle(&f, 0);
+    let (plant, program) = at_rest(&f, &v);
+    let (m, iz, a, b) = (v.mass_kg, v.inertia.z, v.cg_to_front_m, v.cg_to_rear_m);
+    let cf = v.tyre.cornering_stiffness(v.corners[0].static_load_n) * v.corners[0].cornering_scale;
+    let cr = 2.0 * v.tyre.cornering_stiffness(v.corners[2].static_load_n);
+    // 8120 N/rad was set at the loads rounded to 0.1 N; the exact static
+    // loads sit within 0.05 N of them, near the top of the Ky(Fz) curve.
+    close(cf, 8120.0, 1e-5, "C_f");
+    close(cr, 16240.0, 1e-5, "C_r");
+    for (v0, omega_note, zeta_note) in [
+        (8.0, 11.55, 1.02),
+        (13.23, 7.17, 0.995),
+        (15.23, 6.31, 0.983),
+    ] {
+        // Bicycle model, state [v_y, r]: ω_n² = det A, 2ζω_n = −trace A.
+        let a11 = -(cf + cr) / (m * v0);
+        let a12 = (b * cr - a * cf) / (m * v0) - v0;
+        let a21 = (b * cr - a * cf) / (iz * v0);
+        let a22 = -(a * a * cf + b * b * cr) / (iz * v0);
+        let omega_2dof = (a11 * a22 - a12 * a21).sqrt();
+        let zeta_2dof = -(a11 + a22) / (2.0 * omega_2dof);
+        // The note's values are rounded to 3-4 figures.
+        close(
+            omega_2dof,
+            omega_note,
+            0.005,
+            &format!("2-DOF ω_n at {v0} m/s vs the note"),
+        );
+        close(
+            zeta_2dof,
+            zeta_note,
+            0.005,
+            &format!("2-DOF ζ at {v0} m/s vs the note"),
+        );
+
+        let mut y = plant.initial_state(v0);
+        y[12] = 0.01;
+        let (h, every) = (5e-4, 10);
+        let mut samples = Vec::new();
+        let mut t = 0.0;
+        for k in 1..=1200 {
+            y = rk4(&plant, &program, t, &y, h);
+            t += h;
+            // From 0.1 s on: the roll, heave and pitch modes of the stiff
+            // suspension (about 300-400 rad/s, ζ ≈ 0.25) have decayed by
+            // more than e⁻⁷ and only the two yaw-mode eigenvalues are left.
+            if k % every == 0 && t >= 0.1 - 1e-9 {
+                let body = orientation(&y).inverse() * Vector3::new(y[7], y[8], y[9]);
+                samples.push(Vector2::new(body.y, y[12]));
+            }
+        }
+        let (omega, zeta) = natural_frequency_and_damping(&samples, h * every as f64);
+        // The model is the 2-DOF model plus a stiff (not locked) roll and
+        // heave/pitch: the roll compliance moves the eigenvalues by the
+        // order of m·h²·ω_n²/K_roll ≲ 1e-3 (K_roll = k_r·t²/2 = 1.9e7 N·m/rad;
+        // measured: ω_n 2.6e-4 high at 8 m/s, 5e-5 at 15.23 m/s, ζ 1e-4 low),
+        // RK4 at 0.5 ms contributes (λh)⁴ ≈ 1e-9, and the 1e-2 rad/s
+        // amplitude a second-order 1e-4 at most. Hence 0.2 %.
+        close(
+            omega,
+            omega_2dof,
+            0.002,
+            &format!("yaw-mode ω_n at {v0} m/s"),
+        );
+        close(zeta, zeta_2dof, 0.002, &format!("yaw-mode ζ at {v0} m/s"));
+        eprintln!("V = {v0}: model ω_n = {omega:.5} ζ = {zeta:.5}; 2-DOF ω_n = {omega_2dof:.5} ζ = {zeta_2dof:.5}");
+    }
 }
 
 #[test]
@@ -648,6 +755,124 @@ fn e15_rigid_tip_over_angle_about_the_tipping_axis() {
     close(theta_c, 30.9, 0.002, "θc");
     assert!(!released(theta_c - 0.5), "below θc it must fall back");
     assert!(released(theta_c + 0.5), "above θc it must capsize");
+}
+
+/// Rigid vehicle at rest in its static pose, given an initial angular
+/// velocity `omega` (rad/s) about the tipping axis through the front and
+/// left rear contacts (the CG velocity that of a rotation about that axis):
+/// true if it capsizes (roll past 45°), false if the right rear wheel comes
+/// down again. The closed form is for a fixed axis, so when `hinged` the
+/// two contacts must not slide: the tyres are given friction 8 (linear) and
+/// a lateral slip velocity scale of 0.01 m/s, the brakes friction 2, both
+/// smoothed over 0.01 m/s (stiff viscous stiction, within RK4's stability at
+/// 0.2 ms). Otherwise the contacts are frictionless.
+/// Returns the answer and the energy at its end less that at the start (J).
+fn spun(omega: f64, hinged: bool) -> (bool, f64) {
+    let mut f = linear_tyres(rigid(file()));
+    f.tyre.rolling_resistance = 0.0;
+    f.tyre.low_speed_m_s = 0.01;
+    f.tyre.smoothing_m_s = 0.01;
+    if !hinged {
+        f.tyre.pdy1 = 1e-12;
+    }
+    let v = vehicle(&f, 0);
+    let (mut plant, program) = at_rest(&f, &v);
+    plant.loading.brake = if hinged { 2.0 } else { 0.0 };
+    let (a, b, h, t) = (v.cg_to_front_m, v.cg_to_rear_m, v.cg_height_m, v.track_m);
+    let front = Vector3::new(a, 0.0, -h);
+    let axis = (Vector3::new(-b, t / 2.0, -h) - front).normalize();
+    let mut y = plant.initial_state(0.0);
+    let w = axis * omega;
+    y.fixed_rows_mut::<3>(10).copy_from(&w);
+    y.fixed_rows_mut::<3>(7).copy_from(&w.cross(&(-front)));
+    let e0 = plant.energy(0.0, &y);
+    let (mut time, step) = (0.0, 2e-4);
+    while time < 5.0 {
+        y = rk4(&plant, &program, time, &y, step);
+        time += step;
+        if plant.corner(&y, 2).0 > 0.0 {
+            return (false, plant.energy(time, &y) - e0);
+        }
+        if orientation(&y).euler_angles().0.abs() > 45f64.to_radians() {
+            return (true, plant.energy(time, &y) - e0);
+        }
+    }
+    panic!("spun at {omega} rad/s: neither fell back nor capsized in 5 s");
+}
+
+/// The initial rate about the tipping axis above which [`spun`] capsizes,
+/// by bisection in (lo, hi) to 1e-4·lo.
+fn critical_rate(mut lo: f64, mut hi: f64, hinged: bool) -> f64 {
+    let tolerance = 1e-4 * lo;
+    while hi - lo > tolerance {
+        let mid = 0.5 * (lo + hi);
+        if spun(mid, hinged).0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[test]
+fn e15_critical_roll_rate_about_the_tipping_axis() {
+    let f = file();
+    let v = vehicle(&f, 0);
+    let (m, a, b, h, t) = (
+        v.mass_kg,
+        v.cg_to_front_m,
+        v.cg_to_rear_m,
+        v.cg_height_m,
+        v.track_m,
+    );
+    // The tipping axis through the front (a, 0, −h) and left rear (−b, t/2, −h)
+    // contacts, relative to the CG; d the CG's horizontal distance from it.
+    let u = Vector3::new(-(a + b), t / 2.0, 0.0).normalize();
+    let d = (t / 2.0) * a / (a + b).hypot(t / 2.0);
+    let radius = d.hypot(h);
+    let delta_e = m * G * (radius - h);
+    let i_axis = u.dot(&v.inertia.component_mul(&u)) + m * radius * radius;
+    let omega_c = (2.0 * delta_e / i_axis).sqrt();
+    eprintln!(
+        "ΔE = {delta_e:.2} J, I_axis = {i_axis:.2} kg·m², ω_c = {:.3} deg/s",
+        omega_c.to_degrees()
+    );
+    close(delta_e, 342.0, 0.002, "ΔE against the note");
+    close(i_axis, 258.0, 0.002, "I_axis against the note");
+    close(omega_c.to_degrees(), 93.3, 0.001, "ω_c against the note");
+    let (below, lost_below) = spun(0.95 * omega_c, true);
+    let (above, lost_above) = spun(1.05 * omega_c, true);
+    eprintln!("energy change: {lost_below:.3} J (0.95 ω_c), {lost_above:.3} J (1.05 ω_c)");
+    assert!(!below, "below ω_c it must fall back");
+    assert!(above, "above ω_c it must capsize");
+    // The model's own critical rate. The stiff viscous stiction lets the
+    // contacts creep a little: a fall-back trip (up and down) loses under
+    // 2 J, so under 1 J of the 342 J barrier on the way up, raising ω_c by
+    // at most 0.15 %; the corner springs (×1000) store under 0.1 J. Hence 0.5 %.
+    let model = critical_rate(0.95 * omega_c, 1.05 * omega_c, true);
+    eprintln!("model ω_c (hinged) = {:.3} deg/s", model.to_degrees());
+    close(model, omega_c, 0.005, "model critical roll rate");
+    assert!(lost_below.abs() < 2.0, "stiction loses {lost_below} J");
+    // Why the contacts must be held: without friction no horizontal force
+    // acts, the CG keeps the horizontal velocity h·ω it started with, and only
+    // ½·(I_G·û·û + m·d²)·ω² is left to climb the barrier (131 deg/s, not
+    // 93.3). This neglects the yaw that the gyroscopic moment, now without a
+    // ground reaction, gives the body: the model agrees to 2e-5. Hence 0.5 %.
+    let i_free = u.dot(&v.inertia.component_mul(&u)) + m * d * d;
+    let omega_free = (2.0 * delta_e / i_free).sqrt();
+    let model_free = critical_rate(0.9 * omega_free, 1.1 * omega_free, false);
+    eprintln!(
+        "frictionless: model {:.3} deg/s, closed form {:.3} deg/s",
+        model_free.to_degrees(),
+        omega_free.to_degrees()
+    );
+    close(
+        model_free,
+        omega_free,
+        0.005,
+        "frictionless critical roll rate",
+    );
 }
 
 #[test]
