@@ -1,5 +1,5 @@
 //! report.html in headless Chromium: each kind of page (pedestrian,
-//! occupant, run, study, certify) loads without script errors; on the pages
+//! occupant, run, study, certify, manoeuvre) loads without script errors; on the pages
 //! with an animated view the slider moves the view, and the screenshot shows
 //! the bodies where channels.csv puts them (the head CG marker within a pixel
 //! of the recorded head_cg channel). Skipped, with a message, when Chromium
@@ -217,4 +217,11 @@ fn report_pages_load_move_and_show_the_bodies_where_the_channels_put_them() {
     run(&["study", study.to_str().unwrap(), "--reports"], &out);
     let dom = check_plain_page(&chromium, &out.join("report.html"));
     assert!(dom.contains("href=\"runs/0/report.html\""));
+    let manoeuvre = dir.path().join("manoeuvre");
+    run(
+        &["manoeuvre", "j-turn", "--passengers", "2", "--speed", "9"],
+        &manoeuvre,
+    );
+    let dom = check_plain_page(&chromium, &manoeuvre.join("report.html"));
+    assert!(dom.contains("lift time") && dom.contains("wheel_forces.png"));
 }

@@ -8,7 +8,8 @@ use super::run::{Run, Sample};
 use super::search::Search;
 use super::table::TableRow;
 use crate::report::{
-    write_atomically, write_channels, write_grid_png, Plot, ReportError, SummaryRow,
+    write_atomically, write_channels, write_grid_png, write_html, Figure, Page, Plot, ReportError,
+    Section, SummaryRow,
 };
 use crate::simulate::Channels;
 use std::path::Path;
@@ -98,7 +99,8 @@ fn column(run: &Run, f: impl Fn(&Sample) -> f64) -> Vec<f64> {
     run.samples.iter().map(f).collect()
 }
 
-/// Writes channels.csv, summary.csv and the three figures of `run` into `dir`.
+/// Writes channels.csv, summary.csv, the three figures of `run` and
+/// report.html (the summary and the figures on one page) into `dir`.
 pub fn write_run(
     dir: &Path,
     title: &str,
@@ -142,7 +144,7 @@ pub fn write_run(
             &part(true, 1),
         );
     }
-    write_grid_png(&dir.join("path.png"), &[path_plot], 1)?;
+    let path_png = write_grid_png(&dir.join("path.png"), &[path_plot], 1)?;
     let per_wheel = |name: &str, unit: &str, f: &dyn Fn(&super::body::WheelForces) -> f64| {
         let mut p = Plot::new(
             &format!("{title}: {name}"),
@@ -166,7 +168,7 @@ pub fn write_run(
             }
         }),
     ];
-    write_grid_png(&dir.join("wheel_forces.png"), &forces, 2)?;
+    let forces_png = write_grid_png(&dir.join("wheel_forces.png"), &forces, 2)?;
     let deg = |f: &dyn Fn(&Sample) -> f64| column(run, |s| f(s).to_degrees());
     let steer_roll = [
         mark(
@@ -210,7 +212,38 @@ pub fn write_run(
             ),
         ),
     ];
-    write_grid_png(&dir.join("steer_roll.png"), &steer_roll, 2).map(|_| ())
+    let steer_png = write_grid_png(&dir.join("steer_roll.png"), &steer_roll, 2)?;
+    let figure = |caption: &str, file: &str, png: Vec<u8>| Figure {
+        caption: caption.into(),
+        file: file.into(),
+        png,
+    };
+    let page = Page {
+        title: title.into(),
+        sections: vec![
+            Section::Criteria {
+                heading: "Result".into(),
+                rows: summary.to_vec(),
+            },
+            Section::Figures {
+                heading: "Figures".into(),
+                figures: vec![
+                    figure("Path of the CG (x–y)", "path.png", path_png),
+                    figure(
+                        "Normal, lateral and longitudinal force and slip angle per wheel",
+                        "wheel_forces.png",
+                        forces_png,
+                    ),
+                    figure(
+                        "Handlebar angle, roll angle and rate, lateral acceleration",
+                        "steer_roll.png",
+                        steer_png,
+                    ),
+                ],
+            },
+        ],
+    };
+    write_html(&dir.join("report.html"), &page)
 }
 
 fn write_csv(path: &Path, header: &[&str], rows: Vec<Vec<String>>) -> Result<(), ReportError> {
