@@ -82,16 +82,22 @@ pub fn compare(spec: &Spec, plan: &[Run], results: &Results) -> (Vec<Group>, Vec
         Value::Number(x) => x,
         Value::Text(_) => f64::NAN,
     };
-    let mut cases: Vec<String> = Vec::new();
-    for r in plan {
-        let l = label(r);
+    // Each run's group, once; the groups in plan order.
+    let labels: Vec<String> = plan.iter().map(label).collect();
+    let mut cases: Vec<&String> = Vec::new();
+    for l in &labels {
         if !cases.contains(&l) {
             cases.push(l);
         }
     }
     let (mut groups, mut rows) = (Vec::new(), Vec::new());
     for case in cases {
-        let mut runs: Vec<&Run> = plan.iter().filter(|r| label(r) == case).collect();
+        let mut runs: Vec<&Run> = plan
+            .iter()
+            .zip(&labels)
+            .filter(|(_, l)| *l == case)
+            .map(|(r, _)| r)
+            .collect();
         runs.sort_by(|a, b| step(a).total_cmp(&step(b)));
         let Some(fine) = runs.first() else { continue };
         let value = |r: &Run, c: &str| results.value(r.index, c);
