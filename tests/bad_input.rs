@@ -101,7 +101,7 @@ fn the_good_case_runs() {
         .arg("run")
         .arg(dir.path().join("case.toml"))
         .arg("--out")
-        .arg(dir.path())
+        .arg(dir.path().join("out"))
         .status()
         .unwrap();
     assert!(st.success());
@@ -407,7 +407,10 @@ fn jobs_zero_and_missing_certification_root() {
     let dir = tempfile::tempdir().unwrap();
     let root = dir.path().to_string_lossy().to_string();
     let err = error_of_command("certify", &["--root", &root]);
-    assert!(err.contains("no cases/certification folder"), "{err}");
+    assert!(
+        err.contains("no cases/certification/head_drop.toml there"),
+        "{err}"
+    );
 }
 
 fn error_of_command(command: &str, args: &[&str]) -> String {

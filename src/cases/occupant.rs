@@ -313,14 +313,15 @@ impl OccupantCase {
                 let _ = write!(n, "_pulse{duration_s}s");
             }
             CrashPulse::HalfSine { .. } => {}
-            CrashPulse::Measured { .. } => n.push_str("_measured_pulse"),
+            CrashPulse::Measured { source, .. } => {
+                let stem = source.file_stem().unwrap_or_default().to_string_lossy();
+                let _ = write!(n, "_pulse_{stem}");
+            }
         }
         if self.duration_s != DEFAULT_DURATION_S {
             let _ = write!(n, "_{}s", self.duration_s);
         }
-        if !self.padding.is_empty() {
-            n.push_str("_padded");
-        }
+        n.push_str(&super::padding::folder_suffix(&self.padding));
         n
     }
 

@@ -23,6 +23,12 @@ pub struct Padding {
 }
 
 impl Padding {
+    /// Layer thickness in mm, to the micrometre (0.07 m is 70 mm, not
+    /// 70.00000000000001).
+    pub fn thickness_mm(&self) -> f64 {
+        (self.thickness_m * 1e6).round() / 1e3
+    }
+
     /// Parses `SURFACE=SCALE` or `SURFACE=SCALE@THICKNESS_MM`; without a
     /// thickness the layer is `default_thickness_m` thick.
     pub fn parse(arg: &str, default_thickness_m: f64) -> Result<Self, String> {
@@ -88,16 +94,20 @@ impl Padding {
     }
 }
 
+/// The part of a report folder's name that says which padding a case has:
+/// `_padded_SURFACE-SCALEx-THICKNESSmm` for each layer, so runs with
+/// different padding write to different folders; empty without padding.
+pub fn folder_suffix(padding: &[Padding]) -> String {
+    padding
+        .iter()
+        .map(|p| format!("_padded_{}-{}x-{}mm", p.surface, p.scale, p.thickness_mm()))
+        .collect()
+}
+
 impl std::fmt::Display for Padding {
     /// The command-line form, `SURFACE=SCALE@THICKNESS_MM`.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{}={}@{}",
-            self.surface,
-            self.scale,
-            self.thickness_m * 1000.0
-        )
+        write!(f, "{}={}@{}", self.surface, self.scale, self.thickness_mm())
     }
 }
 
@@ -120,6 +130,19 @@ mod tests {
         assert!(Padding::parse("roof_rail=x", 0.05)
             .unwrap_err()
             .contains("'x' is not a number"));
+    }
+
+    #[test]
+    fn folder_names_tell_paddings_apart() {
+        let a = Padding::parse("grab_rail=0.5@70", 0.05).unwrap();
+        let b = Padding::parse("grab_rail=2", 0.05).unwrap();
+        assert_eq!(folder_suffix(&[a.clone()]), "_padded_grab_rail-0.5x-70mm");
+        assert_eq!(folder_suffix(&[b.clone()]), "_padded_grab_rail-2x-50mm");
+        assert_eq!(
+            folder_suffix(&[a, b]),
+            "_padded_grab_rail-0.5x-70mm_padded_grab_rail-2x-50mm"
+        );
+        assert_eq!(folder_suffix(&[]), "");
     }
 
     #[test]

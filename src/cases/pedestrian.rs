@@ -180,9 +180,7 @@ impl PedestrianCase {
         if self.duration_s != DEFAULT_DURATION_S {
             let _ = write!(n, "_{}s", self.duration_s);
         }
-        if !self.padding.is_empty() {
-            n.push_str("_padded");
-        }
+        n.push_str(&super::padding::folder_suffix(&self.padding));
         n
     }
 

@@ -7,6 +7,9 @@ use injury_sim::cases::certification::{self, Test};
 use std::path::{Path, PathBuf};
 use std::sync::LazyLock;
 
+/// A file of the certification cases, by which the data root is found.
+const PROBE: &str = "cases/certification/head_drop.toml";
+
 /// Arguments of `injury-sim certify`.
 #[derive(ClapArgs, Debug)]
 pub struct Args {
@@ -16,9 +19,10 @@ pub struct Args {
     /// Output folder (default: reports/certification); one sub-folder per test.
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Repository root holding cases/certification (default: current folder).
-    #[arg(long, default_value = ".")]
-    root: PathBuf,
+    /// Data root holding cases/certification (default: found as for every
+    /// command: $INJURY_SIM_DATA, the working folder, the source tree).
+    #[arg(long)]
+    root: Option<PathBuf>,
 }
 
 /// A test as a command-line value: named by [`Test::name`], described by
@@ -45,11 +49,14 @@ pub fn execute(args: Args) -> Result<(), String> {
     } else {
         args.tests.into_iter().map(|t| t.0).collect()
     };
-    let cases = args.root.join("cases").join("certification");
-    if !cases.is_dir() {
+    let root = match args.root {
+        Some(root) => root,
+        None => super::data_root::data_root(PROBE)?,
+    };
+    if !root.join(PROBE).is_file() {
         return Err(format!(
-            "--root {}: no cases/certification folder there (give the repository root)",
-            args.root.display()
+            "--root {}: no {PROBE} there (give the data root, the folder holding cases/)",
+            root.display()
         ));
     }
     let out = args
@@ -58,10 +65,11 @@ pub fn execute(args: Args) -> Result<(), String> {
     let mut outcomes = Vec::new();
     let mut failed = Vec::new();
     for test in tests {
-        match certification::run(test, &args.root) {
+        match certification::run(test, &root) {
             Ok(o) => {
-                let dir = out.join(test.name());
-                certification::write_outputs(&o, &dir).map_err(|e| e.to_string())?;
+                super::report_folder::write_whole(&out.join(test.name()), |dir| {
+                    certification::write_outputs(&o, dir).map_err(|e| e.to_string())
+                })?;
                 if !o.pass() {
                     failed.push(test.name().to_string());
                 }

@@ -21,9 +21,19 @@ pub fn execute(args: Args) -> Result<(), String> {
     iso_mme(&args.report, &args.iso_mme)
 }
 
-/// Exports `report` into `dir` and says so.
+/// Exports `report` into `dir` (replaced whole) and says so.
 pub fn iso_mme(report: &Path, dir: &Path) -> Result<(), String> {
-    let n = export_report(report, dir).map_err(|e| e.to_string())?;
+    if let (Ok(r), Ok(d)) = (report.canonicalize(), dir.canonicalize()) {
+        if r == d {
+            return Err(format!(
+                "--iso-mme {}: is the report folder itself; give the ISO-MME test a folder of its own",
+                dir.display()
+            ));
+        }
+    }
+    let n = super::report_folder::write_whole(dir, |staging| {
+        export_report(report, staging).map_err(|e| e.to_string())
+    })?;
     log::info!("wrote ISO-MME test {} ({n} channels)", dir.display());
     Ok(())
 }

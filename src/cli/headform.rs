@@ -44,9 +44,12 @@ pub fn execute(args: Args) -> Result<(), String> {
         .out
         .unwrap_or_else(|| PathBuf::from("reports").join(map.name()));
     let started = std::time::Instant::now();
-    let result = map.run(&headform, &out)?;
-    let ran = started.elapsed().as_secs_f64();
-    headform_report::write(&map, &result, &out)?;
+    let (result, ran) = super::report_folder::write_whole(&out, |dir| {
+        let result = map.run(&headform, dir)?;
+        let ran = started.elapsed().as_secs_f64();
+        headform_report::write(&map, &result, dir)?;
+        Ok((result, ran))
+    })?;
     print!("{}", headform_report::summary(&result));
     log::info!(
         "{} shots in {ran:.1} s; report: {}",

@@ -24,6 +24,11 @@ use injury_sim::vehicle::{
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
 
+/// Default pothole width across the path, m (see `--pothole-width`).
+const DEFAULT_POTHOLE_WIDTH_M: f64 = 0.6;
+/// Default pothole length along the path, m (see `--pothole-length`).
+const DEFAULT_POTHOLE_LENGTH_M: f64 = 1.0;
+
 /// Arguments of `injury-sim manoeuvre`.
 #[derive(ClapArgs, Debug)]
 pub struct Args {
@@ -82,11 +87,11 @@ pub struct Args {
     #[arg(long, allow_hyphen_values = true)]
     pothole: Option<String>,
     /// Pothole width across the path, m [E: a hole wider than the 0.1 m tyre].
-    #[arg(long, default_value_t = 0.6, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = DEFAULT_POTHOLE_WIDTH_M, allow_hyphen_values = true)]
     pothole_width: f64,
     /// Pothole length along the path, m [E: longer than the tyre's contact
     /// patch, so that a point-follower tyre is fair].
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = DEFAULT_POTHOLE_LENGTH_M, allow_hyphen_values = true)]
     pothole_length: f64,
     /// Distance the wheel travels before the pothole's near edge, m
     /// (default: where it is when the steer reaches its hold).
@@ -274,14 +279,13 @@ pub fn execute(args: Args) -> Result<(), String> {
         }
         scenario.data.rer_trigger_deg_s = th;
     }
-    let name = format!("{}-{p}p-{}", manoeuvre.name(), inputs.name());
+    let name = run_name(&args, manoeuvre, p, inputs);
     let (speed, found) = if args.find_lift {
         let s = search(&scenario).map_err(|e| e.to_string())?;
         let out = args
             .out
             .clone()
             .unwrap_or_else(|| PathBuf::from("reports/manoeuvre").join(format!("{name}-search")));
-        write_search(&out.join("search.csv"), &s).map_err(|e| e.to_string())?;
         match s.found {
             Some(f) => {
                 println!(
@@ -291,6 +295,9 @@ pub fn execute(args: Args) -> Result<(), String> {
                 (f.refined, Some((s, out)))
             }
             None => {
+                super::report_folder::write_whole(&out, |dir| {
+                    write_search(&dir.join("search.csv"), &s).map_err(|e| e.to_string())
+                })?;
                 println!(
                     "{name}: no wheel lift up to {} m/s ({} trials; search.csv in {})",
                     scenario.data.search_max_m_s,
@@ -320,10 +327,67 @@ pub fn execute(args: Args) -> Result<(), String> {
     };
     let rows = summary(&scenario, &run, speed, inputs, found.as_ref().map(|f| &f.0));
     let title = format!("{} {}p {:.2} m/s", manoeuvre.name(), p, speed);
-    write_run(&out, &title, &run, &rows).map_err(|e| e.to_string())?;
+    super::report_folder::write_whole(&out, |dir| {
+        if let Some((s, _)) = &found {
+            write_search(&dir.join("search.csv"), s).map_err(|e| e.to_string())?;
+        }
+        write_run(dir, &title, &run, &rows).map_err(|e| e.to_string())
+    })?;
     print!("{}", format_table(&rows));
     log::info!("report: {}", out.display());
     Ok(())
+}
+
+/// A run's folder name: the manoeuvre, passengers and inputs, then every
+/// other option that changes the result, so that runs with different
+/// options never share a folder.
+fn run_name(args: &Args, manoeuvre: Manoeuvre, p: u32, inputs: Inputs) -> String {
+    let stem = |f: &Path| {
+        f.file_stem()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .into_owned()
+    };
+    let tags = [
+        args.mirror.then(|| "mirror".to_string()),
+        args.rer_trigger.and_then(|t| {
+            t.to_possible_value()
+                .map(|v| format!("trigger_{}", v.get_name()))
+        }),
+        args.rer_threshold.map(|t| format!("threshold{t}deg_s")),
+        args.uncalibrated.then(|| "uncalibrated".to_string()),
+        args.vehicle
+            .as_deref()
+            .map(|f| format!("vehicle_{}", stem(f))),
+        args.body_contact
+            .as_deref()
+            .map(|f| format!("body_{}", stem(f))),
+        args.no_body_contact.then(|| "no_body_contact".to_string()),
+        args.side_impact.as_ref().map(|dv| {
+            let dv = dv.trim().trim_end_matches("m/s").trim();
+            format!("side{dv}m_s_{}s", args.impact_duration.unwrap_or(f64::NAN))
+        }),
+        args.impact_time.map(|t| format!("impact_at{t}s")),
+        args.impact_height.map(|h| format!("impact_h{h}m")),
+        args.pothole
+            .as_ref()
+            .map(|h| format!("pothole{}", h.trim())),
+        args.pothole.as_ref().and_then(|_| {
+            (args.pothole_width != DEFAULT_POTHOLE_WIDTH_M
+                || args.pothole_length != DEFAULT_POTHOLE_LENGTH_M)
+                .then(|| format!("{}x{}m", args.pothole_width, args.pothole_length))
+        }),
+        args.pothole
+            .as_ref()
+            .and(args.pothole_at)
+            .map(|a| format!("at{a}m")),
+    ];
+    let mut name = format!("{}-{p}p-{}", manoeuvre.name(), inputs.name());
+    for t in tags.into_iter().flatten() {
+        name.push('-');
+        name.push_str(&t);
+    }
+    name
 }
 
 fn summary(
@@ -473,7 +537,9 @@ fn run_table(args: &Args) -> Result<(), String> {
     };
     let rows = table(&file, tuning, inputs).map_err(|e| e.to_string())?;
     let out = default_out(args, &format!("table-{}", inputs.name()));
-    write_table(&out.join("table.csv"), &file, &rows).map_err(|e| e.to_string())?;
+    super::report_folder::write_whole(&out, |dir| {
+        write_table(&dir.join("table.csv"), &file, &rows).map_err(|e| e.to_string())
+    })?;
     let f = |x: Option<f64>| x.map_or("no lift".to_string(), |v| format!("{v:.2}"));
     println!(
         "Table 3 (inputs: {}; model | paper), lowest lifting entrance speed m/s",
@@ -506,9 +572,11 @@ fn run_calibrate(args: &Args) -> Result<(), String> {
     log::info!("written: [calibration] in {}", path.display());
     let out = default_out(args, "calibration");
     let table = sensitivity(&file, fit.tuning).map_err(|e| e.to_string())?;
-    table
-        .write(&out.join("sensitivity.csv"))
-        .map_err(|e| e.to_string())?;
+    super::report_folder::write_whole(&out, |dir| {
+        table
+            .write(&dir.join("sensitivity.csv"))
+            .map_err(|e| e.to_string())
+    })?;
     print!("{}", table.describe());
     log::info!("sensitivity: {}", out.join("sensitivity.csv").display());
     Ok(())

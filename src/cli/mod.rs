@@ -9,6 +9,7 @@ pub mod headform;
 pub mod manoeuvre;
 pub mod occupant;
 pub mod pedestrian;
+mod report_folder;
 pub mod run;
 pub mod schema;
 pub mod study;

@@ -116,11 +116,18 @@ pub fn execute(args: Args) -> Result<(), String> {
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));
-    let done = occupant_report::run_and_report(&case, &root, &out)?;
+    let (done, effect) = super::report_folder::write_whole(&out, |dir| {
+        let done = occupant_report::run_and_report(&case, &root, dir)?;
+        let effect = if case.padding.is_empty() {
+            None
+        } else {
+            Some(occupant_report::padding_effect(&case, &done, &root, dir)?)
+        };
+        Ok((done, effect))
+    })?;
     print!("{}\n{}", case.name(), report::format_table(&done.rows));
     super::energy_warning::from_rows(&done.results.rows);
-    if !case.padding.is_empty() {
-        let effect = occupant_report::padding_effect(&case, &done, &root, &out)?;
+    if let Some(effect) = effect {
         print!(
             "padding effect (against the same case unpadded, in {}):\n{}",
             out.join("unpadded").display(),

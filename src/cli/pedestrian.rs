@@ -138,7 +138,9 @@ pub fn execute(args: Args) -> Result<(), String> {
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("reports").join(case.name()));
-    let done = pedestrian_report::run_and_report(&case, &common, &out)?;
+    let done = super::report_folder::write_whole(&out, |dir| {
+        pedestrian_report::run_and_report(&case, &common, dir)
+    })?;
     let (rows, results) = (&done.rows, &done.results);
     super::energy_warning::from_rows(&results.rows);
     print!(
@@ -183,15 +185,18 @@ fn run_ensemble(
         case.name(),
         jobs()
     );
-    let outcomes = ensemble::run_all(&cases, common, &out, jobs());
-    let e = Ensemble {
-        base: case,
-        seed,
-        ranges: ensemble::ranges(case.offset_m),
-        samples: &samples,
-        outcomes: &outcomes,
-    };
-    let stats = ensemble_report::write_ensemble(&e, &out)?;
+    let (outcomes, stats) = super::report_folder::write_whole(&out, |dir| {
+        let outcomes = ensemble::run_all(&cases, common, dir, jobs());
+        let e = Ensemble {
+            base: case,
+            seed,
+            ranges: ensemble::ranges(case.offset_m),
+            samples: &samples,
+            outcomes: &outcomes,
+        };
+        let stats = ensemble_report::write_ensemble(&e, dir)?;
+        Ok((outcomes, stats))
+    })?;
     let failed = outcomes
         .iter()
         .filter(|o| matches!(o, Outcome::Failed(_)))
@@ -234,8 +239,11 @@ fn run_sweep(case: &PedestrianCase, common: &Path, out: Option<PathBuf>) -> Resu
             ..case.clone()
         })
         .collect();
-    let outcomes = ensemble::run_all(&cases, common, &out, jobs());
-    ensemble_report::write_sweep(case, &offsets, &outcomes, &out)?;
+    let outcomes = super::report_folder::write_whole(&out, |dir| {
+        let outcomes = ensemble::run_all(&cases, common, dir, jobs());
+        ensemble_report::write_sweep(case, &offsets, &outcomes, dir)?;
+        Ok(outcomes)
+    })?;
     for (o, r) in offsets.iter().zip(&outcomes) {
         match r {
             Outcome::Done { head_surface, .. } => println!(

@@ -6,7 +6,7 @@ use injury_sim::cases::case_report::{write_case_report, CaseReport};
 use injury_sim::cases::results::first_contacts;
 use injury_sim::cases::run::{record, write_channels};
 use injury_sim::{assemble, model};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `injury-sim run`.
 #[derive(ClapArgs, Debug)]
@@ -46,8 +46,23 @@ pub fn execute(args: Args) -> Result<(), String> {
         system.run.time_step,
         system.run.end_time
     );
+    super::report_folder::write_whole(&out, |dir| {
+        write_report(&system, &args.case, stem, &out, dir)
+    })?;
+    export(&out, args.iso_mme.as_deref())
+}
+
+/// Runs `system` and writes its report into `dir`, the staging folder of
+/// `out` (which messages name).
+fn write_report(
+    system: &assemble::System,
+    case: &Path,
+    stem: String,
+    out: &Path,
+    dir: &Path,
+) -> Result<(), String> {
     let started = std::time::Instant::now();
-    let recorded = record(&system, &args.case, &out)?;
+    let recorded = record(system, case, dir)?;
     log::debug!("simulated in {:.3} s", started.elapsed().as_secs_f64());
     super::energy_warning::from_channels(&recorded.channels);
     let path = out.join("channels.csv");
@@ -61,16 +76,16 @@ pub fn execute(args: Args) -> Result<(), String> {
     };
     // Nothing to draw without surfaces: the channels alone.
     if system.contact.surfaces.is_empty() {
-        write_channels(&out, &recorded.channels, &recorded.channel_info)?;
+        write_channels(dir, &recorded.channels, &recorded.channel_info)?;
         wrote();
-        return export(&out, args.iso_mme.as_deref());
+        return Ok(());
     }
     let events = first_contacts(&recorded.channels, |_| true)?
         .into_iter()
         .map(|(group, t)| (format!("{group} touches"), t))
         .collect();
     let facts = vec![
-        ("case file".into(), args.case.display().to_string()),
+        ("case file".into(), case.display().to_string()),
         (
             "simulated time".into(),
             format!("{} s", system.run.end_time),
@@ -80,7 +95,7 @@ pub fn execute(args: Args) -> Result<(), String> {
         log::info!("{s}");
     }
     write_case_report(
-        &out,
+        dir,
         CaseReport {
             title: stem,
             facts,
@@ -92,10 +107,10 @@ pub fn execute(args: Args) -> Result<(), String> {
     )?;
     wrote();
     log::info!("wrote {}", out.join("report.html").display());
-    export(&out, args.iso_mme.as_deref())
+    Ok(())
 }
 
 /// The `--iso-mme DIR` export of report folder `out`, when asked for.
-pub fn export(out: &std::path::Path, iso_mme: Option<&std::path::Path>) -> Result<(), String> {
+pub fn export(out: &Path, iso_mme: Option<&Path>) -> Result<(), String> {
     iso_mme.map_or(Ok(()), |dir| super::export::iso_mme(out, dir))
 }

@@ -10,6 +10,7 @@ mod canvas;
 pub mod channel_info;
 mod channels_csv;
 mod error;
+pub mod folder;
 mod gltf;
 mod heatmap;
 mod html;
