@@ -1,8 +1,10 @@
 //! `injury-sim manoeuvre sis|j-turn|rer|straight --passengers N (--speed V | --find-lift)`
 //! (optionally with a lateral impact, `--side-impact DV --impact-duration S`,
 //! and a pothole, `--pothole DEPTH@inner|outer`),
-//! `injury-sim manoeuvre table` and `injury-sim manoeuvre calibrate`: the
-//! three-wheeler's rollover manoeuvres (src/vehicle).
+//! `injury-sim manoeuvre table`, `injury-sim manoeuvre calibrate` and
+//! `injury-sim manoeuvre map j-turn --passengers 0..3 --speeds 6:12:0.25`
+//! (src/cli/manoeuvre_map.rs): the three-wheeler's rollover manoeuvres
+//! (src/vehicle).
 
 use super::data_root::data_root;
 use clap::{Args as ClapArgs, ValueEnum};
@@ -30,15 +32,19 @@ pub struct Args {
     /// What to run.
     #[arg(value_enum)]
     kind: Kind,
-    /// Passengers behind the driver, 0..3 (Table 2 rows).
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
-    passengers: i64,
+    /// With `map`: the manoeuvre to map.
+    #[arg(value_enum)]
+    pub(super) mapped: Option<Mapped>,
+    /// Passengers behind the driver, 0..3 (Table 2 rows); with `map` also a
+    /// range, e.g. 0..3 (both ends included).
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub(super) passengers: String,
     /// Entrance speed, m/s.
     #[arg(long, allow_hyphen_values = true)]
-    speed: Option<f64>,
+    pub(super) speed: Option<f64>,
     /// Search for the lowest entrance speed at which a wheel lifts.
     #[arg(long)]
-    find_lift: bool,
+    pub(super) find_lift: bool,
     /// Steer scale of the J-turn and RER.
     #[arg(long, value_enum, default_value_t = InputsArg::Table3)]
     inputs: InputsArg,
@@ -92,9 +98,23 @@ pub struct Args {
     /// (default: where it is when the steer reaches its hold).
     #[arg(long, allow_hyphen_values = true)]
     pothole_at: Option<f64>,
+    /// With `map`: entrance speeds START:END:STEP (m/s), e.g. 6:12:0.25.
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) speeds: Option<String>,
+    /// With `map`: heights of the shield edge's rear ends, m, START:END:STEP
+    /// or one value (default: the body-contact file's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) shield_height: Option<String>,
+    /// With `map`: half-widths of the shield edge's rear ends, m,
+    /// START:END:STEP or one value (default: the body-contact file's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) shield_half_width: Option<String>,
+    /// With `map`: runs at once (default: every core).
+    #[arg(long)]
+    pub(super) jobs: Option<usize>,
     /// Output folder (default: reports/manoeuvre/<run>).
     #[arg(long)]
-    out: Option<PathBuf>,
+    pub(super) out: Option<PathBuf>,
 }
 
 /// The positional choice of `injury-sim manoeuvre`.
@@ -112,6 +132,32 @@ enum Kind {
     Table,
     /// Fit the tuning parameters to the paper and write them into the vehicle data file.
     Calibrate,
+    /// A rollover map of one manoeuvre over passengers (and shield edges) and speeds.
+    Map,
+}
+
+/// The manoeuvres `map` can map.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+pub(super) enum Mapped {
+    /// Sine with increasing steer.
+    Sis,
+    /// J-turn.
+    JTurn,
+    /// Road-edge recovery.
+    Rer,
+    /// Straight ahead (with a lateral impact, a pothole or a kerb).
+    Straight,
+}
+
+impl From<Mapped> for Manoeuvre {
+    fn from(m: Mapped) -> Self {
+        match m {
+            Mapped::Sis => Manoeuvre::Sis,
+            Mapped::JTurn => Manoeuvre::JTurn,
+            Mapped::Rer => Manoeuvre::Rer,
+            Mapped::Straight => Manoeuvre::Straight,
+        }
+    }
 }
 
 /// The choices of `--inputs`, named as [`Inputs::name`].
@@ -153,7 +199,7 @@ impl From<TriggerArg> for TriggerMode {
     }
 }
 
-fn load(args: &Args) -> Result<DynamicsFile, String> {
+pub(super) fn load(args: &Args) -> Result<DynamicsFile, String> {
     let path = match &args.vehicle {
         Some(p) => p.clone(),
         None => data_root(DYNAMICS_FILE)?.join(DYNAMICS_FILE),
@@ -196,7 +242,7 @@ fn side_impact(args: &Args, cg_height_m: f64) -> Result<Option<SideImpact>, Stri
 }
 
 /// The pothole of the options, if any: "DEPTH@inner" or "DEPTH@outer".
-fn pothole(args: &Args) -> Result<Option<PotholeSpec>, String> {
+pub(super) fn pothole(args: &Args) -> Result<Option<PotholeSpec>, String> {
     let Some(text) = &args.pothole else {
         return Ok(None);
     };
@@ -220,47 +266,53 @@ fn pothole(args: &Args) -> Result<Option<PotholeSpec>, String> {
     }))
 }
 
-fn passengers(p: i64) -> Result<u32, String> {
-    if (0..=3).contains(&p) {
-        Ok(p as u32)
-    } else {
-        Err(format!("--passengers {p}: expected 0, 1, 2 or 3"))
+/// A passenger count, 0..3.
+pub(super) fn passengers(p: &str) -> Result<u32, String> {
+    match p.trim().parse::<u32>() {
+        Ok(n) if n <= 3 => Ok(n),
+        _ => Err(format!("--passengers {p}: expected 0, 1, 2 or 3")),
     }
 }
 
-/// Runs the command.
-pub fn execute(args: Args) -> Result<(), String> {
-    let manoeuvre = match args.kind {
-        Kind::Sis => Manoeuvre::Sis,
-        Kind::JTurn => Manoeuvre::JTurn,
-        Kind::Rer => Manoeuvre::Rer,
-        Kind::Straight => Manoeuvre::Straight,
-        Kind::Table => return run_table(&args),
-        Kind::Calibrate => return run_calibrate(&args),
+/// The body-contact data of the options (None: `--no-body-contact`).
+pub(super) fn body_data(args: &Args) -> Result<Option<BodyContactData>, String> {
+    if args.no_body_contact {
+        return Ok(None);
+    }
+    let path = match &args.body_contact {
+        Some(p) => p.clone(),
+        None => data_root(BODY_CONTACT_FILE)?.join(BODY_CONTACT_FILE),
     };
-    let file = load(&args)?;
-    let p = passengers(args.passengers)?;
+    BodyContactData::load(&path)
+        .map(Some)
+        .map_err(|e| e.to_string())
+}
+
+/// The scenario of the options for `manoeuvre` with `p` passengers and the
+/// body contacts `body`; also the steer inputs used.
+pub(super) fn scenario(
+    args: &Args,
+    file: &DynamicsFile,
+    manoeuvre: Manoeuvre,
+    p: u32,
+    body: Option<&BodyContactData>,
+) -> Result<(Scenario, Inputs), String> {
     let inputs = Inputs::from(args.inputs);
     let tuning = if args.uncalibrated {
         file.estimates()
     } else {
         file.tuning()
     };
-    let vehicle = Vehicle::new(&file, p, tuning).map_err(|e| e.to_string())?;
-    let (scale, _) = steer_scale(&file, &vehicle, inputs).map_err(|e| e.to_string())?;
-    let mut scenario = Scenario::new(&file, vehicle, manoeuvre, scale);
-    if !args.no_body_contact {
-        let path = match &args.body_contact {
-            Some(p) => p.clone(),
-            None => data_root(BODY_CONTACT_FILE)?.join(BODY_CONTACT_FILE),
-        };
-        let data = BodyContactData::load(&path).map_err(|e| e.to_string())?;
-        scenario = scenario.with_body_contacts(&data);
+    let vehicle = Vehicle::new(file, p, tuning).map_err(|e| e.to_string())?;
+    let (scale, _) = steer_scale(file, &vehicle, inputs).map_err(|e| e.to_string())?;
+    let mut scenario = Scenario::new(file, vehicle, manoeuvre, scale);
+    if let Some(data) = body {
+        scenario = scenario.with_body_contacts(data);
     }
     if args.mirror {
         scenario.sense = 1.0;
     }
-    if let Some(impact) = side_impact(&args, scenario.vehicle.cg_height_m)? {
+    if let Some(impact) = side_impact(args, scenario.vehicle.cg_height_m)? {
         scenario = scenario.with_impact(impact).map_err(|e| format!("--{e}"))?;
     }
     if let Some(t) = args.rer_trigger {
@@ -274,6 +326,30 @@ pub fn execute(args: Args) -> Result<(), String> {
         }
         scenario.data.rer_trigger_deg_s = th;
     }
+    Ok((scenario, inputs))
+}
+
+/// Runs the command.
+pub fn execute(args: Args) -> Result<(), String> {
+    let manoeuvre = match args.kind {
+        Kind::Sis => Manoeuvre::Sis,
+        Kind::JTurn => Manoeuvre::JTurn,
+        Kind::Rer => Manoeuvre::Rer,
+        Kind::Straight => Manoeuvre::Straight,
+        Kind::Table => return run_table(&args),
+        Kind::Calibrate => return run_calibrate(&args),
+        Kind::Map => return super::manoeuvre_map::execute(&args),
+    };
+    if args.mapped.is_some() {
+        return Err(format!(
+            "manoeuvre {}: a second manoeuvre is given only after `map`",
+            manoeuvre.name()
+        ));
+    }
+    let file = load(&args)?;
+    let p = passengers(&args.passengers)?;
+    let body = body_data(&args)?;
+    let (mut scenario, inputs) = scenario(&args, &file, manoeuvre, p, body.as_ref())?;
     let name = format!("{}-{p}p-{}", manoeuvre.name(), inputs.name());
     let (speed, found) = if args.find_lift {
         let s = search(&scenario).map_err(|e| e.to_string())?;

@@ -7,6 +7,7 @@ mod energy_warning;
 pub mod export;
 pub mod headform;
 pub mod manoeuvre;
+mod manoeuvre_map;
 pub mod occupant;
 pub mod pedestrian;
 pub mod run;

@@ -24,6 +24,7 @@ mod summary;
 
 pub use animation::animation_json;
 pub use atomic::write_atomically;
+pub(crate) use canvas::{render_png, Area, FONT};
 pub use channel_info::ChannelList;
 pub use channels_csv::write_channels;
 pub use error::ReportError;

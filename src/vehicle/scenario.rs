@@ -140,10 +140,19 @@ impl Scenario {
     /// Runs at entrance speed `speed`, recording samples, through the whole
     /// manoeuvre and, after a lift, on until its outcome is decided.
     pub fn run(&self, speed: f64) -> Result<Run, VehicleError> {
+        self.run_recording(speed, Some(self.record_interval_s))
+    }
+
+    /// [`Self::run`] keeping no samples (a map needs the outcome alone).
+    pub fn outcome(&self, speed: f64) -> Result<Run, VehicleError> {
+        self.run_recording(speed, None)
+    }
+
+    fn run_recording(&self, speed: f64, record: Option<f64>) -> Result<Run, VehicleError> {
         check_speed(speed)?;
         let options = RunOptions {
             step_s: self.step_s,
-            record_interval_s: Some(self.record_interval_s),
+            record_interval_s: record,
             stop_at_lift: false,
         };
         simulate(
