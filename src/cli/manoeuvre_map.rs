@@ -49,7 +49,7 @@ pub fn execute(args: &Args) -> Result<(), String> {
             .ok_or("manoeuvre map: --speeds START:END:STEP (m/s) is required, e.g. 6:12:0.25")?,
     )?;
     for &v in &speeds {
-        injury_sim::vehicle::scenario::check_speed(v).map_err(|e| format!("--{e}s"))?;
+        injury_sim::vehicle::scenario::check_speed(v).map_err(|e| format!("--speeds: {e}"))?;
     }
     if args.jobs == Some(0) {
         return Err("--jobs 0: give at least 1 run at once".into());
