@@ -9,7 +9,7 @@ use super::body_contact::{BodyContacts, BodyLoads};
 use super::controller::{arm_length, rear_torques};
 use super::data::Vehicle;
 use super::impact::SideImpact;
-use super::road::Road;
+use super::road::{Road, KERB_FACE_DAMPING_N_S_M, KERB_FACE_STIFFNESS_N_M};
 use super::tyre::{combined_lateral, rolling_resistance};
 use crate::contact::characteristic::History;
 use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3};
@@ -134,8 +134,7 @@ impl Plant<'_> {
         self.vehicle.corners.each_ref().map(|c| {
             let p = x + rot * c.position;
             let vz = y[9] + (rot * omega.cross(&c.position)).z;
-            let compression =
-                c.static_load_n / c.rate_n_m - (p.z - self.loading.road.height(p.x, p.y));
+            let compression = c.static_load_n / c.rate_n_m - (p.z - self.loading.road.under(&p).z);
             (c.rate_n_m * compression - c.damping_n_s_m * vz, compression)
         })
     }
@@ -170,7 +169,17 @@ impl Plant<'_> {
         for (i, c) in v.corners.iter().enumerate() {
             let r = rot * c.position;
             let point_velocity = vel + rot * omega.cross(&c.position);
-            let road_z = self.loading.road.height(x.x + r.x, x.y + r.y);
+            let ground = self.loading.road.under(&(x + r));
+            if let Some((n, depth)) = ground.face {
+                // The kerb's face pushes the point back, horizontally, at the point.
+                let push = KERB_FACE_STIFFNESS_N_M * depth
+                    + KERB_FACE_DAMPING_N_S_M * n.dot(&point_velocity);
+                let f = -n * push.max(0.0);
+                force += f;
+                moment += r.cross(&f);
+                wheel_power_w += f.dot(&point_velocity);
+            }
+            let road_z = ground.z;
             let compression = c.static_load_n / c.rate_n_m - (x.z + r.z - road_z);
             let unclamped = c.rate_n_m * compression - c.damping_n_s_m * point_velocity.z;
             let normal = unclamped.max(0.0);

@@ -1,9 +1,14 @@
-//! The road as a height field: level, or with one rectangular pothole
-//! placed on a rear wheel's path. The tyres are point followers: a corner's
+//! The road as a height field: level, with one rectangular pothole placed
+//! on a rear wheel's path, or with a kerb: a straight step up of height h
+//! beside the path, whose vertical face stops a tyre sliding into it (a
+//! tripped rollover). The tyres are point followers: a corner's
 //! compression is measured from the road height under its contact point,
 //! so a tyre drops into the hole the instant its contact point crosses the
 //! edge — a real tyre envelops an edge over its contact patch (and bridges
-//! a hole shorter than the patch), which this misses. The body contacts
+//! a hole shorter than the patch), which this misses. A corner point past
+//! the kerb's face is on the kerb's top if it lies closer to the top than
+//! to the face, else against the face, which pushes it back horizontally
+//! with a stiff, heavily damped spring. The body contacts
 //! (src/vehicle/body_contact.rs) see the level road.
 
 use super::body::orientation;
@@ -46,19 +51,124 @@ pub struct Pothole {
     pub at_m: f64,
 }
 
+/// Stiffness of a kerb's face against a tyre pressed sideways into it, N/m
+/// [E, 1e5-4e5: the lateral stiffness of a small pneumatic tyre, its
+/// sidewall and rim loaded against concrete, several times its
+/// road-contact lateral stiffness].
+pub const KERB_FACE_STIFFNESS_N_M: f64 = 2.0e5;
+/// Damping of the kerb face, N·s/m [E: a tyre and rim striking a kerb
+/// rebound little; ζ ≈ 5 on a 100-300 kg corner mass, so the contact is
+/// over-damped and its restitution ≈ 1/(4ζ²) ≈ 1 %].
+pub const KERB_FACE_DAMPING_N_S_M: f64 = 5.0e4;
+
+/// A kerb: the road rises by `height_m` beyond the vertical face through
+/// the horizontal line {p : normal·p = offset_m} (world frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kerb {
+    pub height_m: f64,
+    /// Horizontal unit normal of the face, pointing from the road into the kerb.
+    pub normal: Vector2<f64>,
+    pub offset_m: f64,
+}
+
+impl Kerb {
+    /// The kerb of `--kerb HEIGHT@DISTANCE`: along the initial path (the
+    /// world x axis, from the CG at y = 0), its face `distance_m` to the
+    /// side `side` (+1 left, −1 right), checked: height above 0 and at most
+    /// the wheel radius, the face outside the wheels (beyond `half_track_m`).
+    pub fn beside_path(
+        height_m: f64,
+        distance_m: f64,
+        side: f64,
+        wheel_radius_m: f64,
+        half_track_m: f64,
+    ) -> Result<Self, VehicleError> {
+        if !(height_m.is_finite() && height_m > 0.0 && height_m <= wheel_radius_m) {
+            return Err(VehicleError::request(
+                "kerb",
+                height_m,
+                format!(
+                    "the height must be above 0 and at most the wheel radius {wheel_radius_m} m"
+                ),
+            ));
+        }
+        if !(distance_m.is_finite() && distance_m > half_track_m) {
+            return Err(VehicleError::request(
+                "kerb",
+                distance_m,
+                format!(
+                    "the face must lie beyond the rear wheels, more than the half-track {half_track_m} m from the path"
+                ),
+            ));
+        }
+        Ok(Kerb {
+            height_m,
+            normal: Vector2::new(0.0, side.signum()),
+            offset_m: distance_m,
+        })
+    }
+}
+
+/// The road under a corner point: its height there (m) and, if the point
+/// is pressed into a kerb's face, the face's normal (world, horizontal,
+/// into the kerb) and the point's depth past it (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ground {
+    pub z: f64,
+    pub face: Option<(Vector3<f64>, f64)>,
+}
+
 /// The road surface.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Road {
     #[default]
     Level,
     Pothole(Pothole),
+    Kerb(Kerb),
 }
 
 impl Road {
-    /// Height of the road at world (x, y), m.
+    /// The road under the corner point `p` (world): past a kerb's face the
+    /// point is on the top when nearer the top than the face, else against
+    /// the face (the road under it still at 0).
+    pub fn under(&self, p: &Vector3<f64>) -> Ground {
+        match self {
+            Road::Kerb(k) => {
+                let past = k.normal.dot(&Vector2::new(p.x, p.y)) - k.offset_m;
+                let below_top = k.height_m - p.z;
+                if past <= 0.0 {
+                    Ground { z: 0.0, face: None }
+                } else if below_top <= past {
+                    Ground {
+                        z: k.height_m,
+                        face: None,
+                    }
+                } else {
+                    let n = Vector3::new(k.normal.x, k.normal.y, 0.0);
+                    Ground {
+                        z: 0.0,
+                        face: Some((n, past)),
+                    }
+                }
+            }
+            _ => Ground {
+                z: self.height(p.x, p.y),
+                face: None,
+            },
+        }
+    }
+
+    /// Height of the road at world (x, y), m (a kerb's top beyond its face).
     pub fn height(&self, x: f64, y: f64) -> f64 {
         match self {
             Road::Level => 0.0,
+            Road::Kerb(k) => {
+                if k.normal.dot(&Vector2::new(x, y)) > k.offset_m {
+                    k.height_m
+                } else {
+                    0.0
+                }
+            }
             Road::Pothole(p) => {
                 let r = Vector2::new(x, y) - p.centre;
                 let u = r.dot(&p.along);
