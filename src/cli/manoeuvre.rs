@@ -15,7 +15,7 @@ use injury_sim::vehicle::calibrate::{calibrate, sensitivity, write_calibration};
 use injury_sim::vehicle::data::{TriggerMode, Wheel};
 use injury_sim::vehicle::impact::{SideImpact, DEFAULT_START_S};
 use injury_sim::vehicle::report::{refined, write_run, write_search, write_table};
-use injury_sim::vehicle::road::{PotholeSpec, Road, Side};
+use injury_sim::vehicle::road::{Kerb, PotholeSpec, Road, Side};
 use injury_sim::vehicle::run::Run;
 use injury_sim::vehicle::search::Search;
 use injury_sim::vehicle::sis::linear_range;
@@ -112,6 +112,11 @@ pub struct Args {
     /// With `map`: runs at once (default: every core).
     #[arg(long)]
     pub(super) jobs: Option<usize>,
+    /// A kerb along the initial path on the outer side of the first steer
+    /// (the side a positive --side-impact pushes toward): HEIGHT@DISTANCE,
+    /// m, the face DISTANCE from the path's centreline, e.g. 0.15@1.0.
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) kerb: Option<String>,
     /// Output folder (default: reports/manoeuvre/<run>).
     #[arg(long)]
     pub(super) out: Option<PathBuf>,
@@ -318,6 +323,24 @@ pub(super) fn scenario(
     if let Some(t) = args.rer_trigger {
         scenario.data.rer_trigger = t.into();
     }
+    if let Some(text) = &args.kerb {
+        if args.pothole.is_some() {
+            return Err("--kerb and --pothole: give one of them (the road has one feature)".into());
+        }
+        let bad = || format!("--kerb {text:?}: expected HEIGHT@DISTANCE in m, e.g. 0.15@1.0");
+        let (h, d) = text.split_once('@').ok_or_else(bad)?;
+        let number = |x: &str| x.trim().parse::<f64>().map_err(|_| bad());
+        let v = &scenario.vehicle;
+        let kerb = Kerb::beside_path(
+            number(h)?,
+            number(d)?,
+            -scenario.sense,
+            v.rolling_radius_m,
+            v.track_m / 2.0,
+        )
+        .map_err(|e| format!("--{e}"))?;
+        scenario.road = Road::Kerb(kerb);
+    }
     if let Some(th) = args.rer_threshold {
         if !(th.is_finite() && th > 0.0) {
             return Err(format!(
@@ -474,6 +497,15 @@ fn summary(
                 SummaryRow::new("outcome", run.end_s, "s").note("recovered (no wheel lifted)"),
             );
         }
+    }
+    if let Road::Kerb(k) = &s.road {
+        rows.push(
+            SummaryRow::new("kerb height", k.height_m, "m").note(&format!(
+                "face {:.2} m from the path, on the {}",
+                k.offset_m,
+                if k.normal.y > 0.0 { "left" } else { "right" }
+            )),
+        );
     }
     if let Road::Pothole(p) = &s.road {
         rows.push(
