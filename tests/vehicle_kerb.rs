@@ -160,3 +160,46 @@ fn kerbs_are_checked() {
         assert!(Kerb::beside_path(h, d, 1.0, 0.2, 0.575).is_err(), "{h} {d}");
     }
 }
+
+fn cli_error(args: &[&str]) -> String {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_injury-sim"))
+        .arg("manoeuvre")
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success(), "{args:?} should fail");
+    let err = String::from_utf8_lossy(&out.stderr).trim().to_string();
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err:?}");
+    err
+}
+
+#[test]
+fn bad_kerbs_are_one_line_errors() {
+    let run = |kerb: &str| {
+        cli_error(&[
+            "straight",
+            "--speed",
+            "8",
+            "--kerb",
+            kerb,
+            "--out",
+            "/nonexistent/never",
+        ])
+    };
+    assert!(run("0.5@1.0").contains("at most the wheel radius"));
+    assert!(run("0@1.0").contains("above 0"));
+    assert!(run("0.1@0.3").contains("half-track"));
+    assert!(run("0.1").contains("HEIGHT@DISTANCE"));
+    assert!(run("x@1").contains("HEIGHT@DISTANCE"));
+    let both = cli_error(&[
+        "straight",
+        "--speed",
+        "8",
+        "--kerb",
+        "0.1@1",
+        "--pothole",
+        "0.1@inner",
+    ]);
+    assert!(both.contains("--kerb and --pothole"), "{both}");
+}
