@@ -206,7 +206,15 @@ fn wrong_choice_is_one_line_naming_the_values() {
         (
             &["manoeuvre", "fishhook", "--speed", "8"],
             "invalid value 'fishhook' for '<KIND>'",
-            &["sis", "j-turn", "rer", "straight", "table", "calibrate"],
+            &[
+                "sis",
+                "j-turn",
+                "rer",
+                "straight",
+                "table",
+                "calibrate",
+                "map",
+            ],
         ),
     ];
     for (args, message, values) in cases {

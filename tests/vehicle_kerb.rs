@@ -19,11 +19,12 @@ mod rollover_common;
 use injury_sim::vehicle::body::{Loading, Plant, State};
 use injury_sim::vehicle::outcome::Outcome;
 use injury_sim::vehicle::road::{Kerb, Road};
-use injury_sim::vehicle::run::{simulate_from, Run, RunOptions};
-use injury_sim::vehicle::steer::Program;
-use injury_sim::vehicle::{Manoeuvre, SteerScale, Vehicle};
+use injury_sim::vehicle::run::Run;
+use injury_sim::vehicle::Vehicle;
 use nalgebra::{Vector2, Vector3};
-use rollover_common::{closed_forms, dynamics_file, tip_distance, tipping_axis, tipping_energy, G};
+use rollover_common::{
+    closed_forms, coast, dynamics_file, tip_distance, tipping_axis, tipping_energy, G,
+};
 
 const STEP: f64 = 2e-4;
 const TOLERANCE: f64 = 0.03;
@@ -65,31 +66,20 @@ fn kerb_along_axis(v: &Vehicle) -> Kerb {
 /// Slides the vehicle at `speed` toward the kerb and runs 4 s.
 fn slide(v: &Vehicle, speed: f64) -> Run {
     let kerb = kerb_along_axis(v);
-    let plant = Plant {
+    let loading = Loading {
+        road: Road::Kerb(kerb),
+        ..Loading::level(G)
+    };
+    let mut y: State = Plant {
         vehicle: v,
-        loading: Loading {
-            road: Road::Kerb(kerb),
-            ..Loading::level(G)
-        },
+        loading,
         target_speed: None,
         body: None,
-    };
-    let mut y: State = plant.initial_state(0.0);
+    }
+    .initial_state(0.0);
     y[7] = speed * kerb.normal.x;
     y[8] = speed * kerb.normal.y;
-    let mut data = dynamics_file().manoeuvres;
-    data.j_turn_end_s = 4.0;
-    let scale = SteerScale {
-        sis_steer_deg: 1.0,
-        a_deg: 0.0,
-    };
-    let program = Program::new(Manoeuvre::Straight, &data, scale, -1.0);
-    let options = RunOptions {
-        step_s: STEP,
-        record_interval_s: Some(STEP),
-        stop_at_lift: false,
-    };
-    simulate_from(&plant, program, (0.0, y), options, "kerb").unwrap()
+    coast(v, loading, y, 4.0, STEP, Some(STEP))
 }
 
 #[test]

@@ -2,7 +2,10 @@
 //! tipping axis and the closed forms of tipping over it.
 #![allow(dead_code)]
 
-use injury_sim::vehicle::{DynamicsFile, Vehicle, DYNAMICS_FILE};
+use injury_sim::vehicle::body::{Loading, Plant, State};
+use injury_sim::vehicle::run::{simulate_from, Run, RunOptions};
+use injury_sim::vehicle::steer::Program;
+use injury_sim::vehicle::{DynamicsFile, Manoeuvre, SteerScale, Vehicle, DYNAMICS_FILE};
 use nalgebra::{Unit, Vector3};
 use std::path::Path;
 
@@ -69,4 +72,35 @@ pub fn closed_forms(v: &Vehicle) -> (f64, f64) {
     let (d, h) = (tip_distance(v), v.cg_height_m);
     let (i_axis, delta_e) = tipping_energy(v);
     ((d / h).atan(), (2.0 * delta_e / i_axis).sqrt())
+}
+
+/// Runs `v` under `loading` from state `y` with zero steer and the speed
+/// controller off for `end` s at step `step`, recording every `record` s.
+pub fn coast(
+    v: &Vehicle,
+    loading: Loading,
+    y: State,
+    end: f64,
+    step: f64,
+    record: Option<f64>,
+) -> Run {
+    let plant = Plant {
+        vehicle: v,
+        loading,
+        target_speed: None,
+        body: None,
+    };
+    let mut data = dynamics_file().manoeuvres;
+    data.j_turn_end_s = end;
+    let scale = SteerScale {
+        sis_steer_deg: 1.0,
+        a_deg: 0.0,
+    };
+    let program = Program::new(Manoeuvre::Straight, &data, scale, -1.0);
+    let options = RunOptions {
+        step_s: step,
+        record_interval_s: record,
+        stop_at_lift: false,
+    };
+    simulate_from(&plant, program, (0.0, y), options, "coast").unwrap()
 }
