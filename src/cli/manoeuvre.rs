@@ -1,8 +1,10 @@
 //! `injury-sim manoeuvre sis|j-turn|rer|straight --passengers N (--speed V | --find-lift)`
 //! (optionally with a lateral impact, `--side-impact DV --impact-duration S`,
 //! and a pothole, `--pothole DEPTH@inner|outer`),
-//! `injury-sim manoeuvre table` and `injury-sim manoeuvre calibrate`: the
-//! three-wheeler's rollover manoeuvres (src/vehicle).
+//! `injury-sim manoeuvre table`, `injury-sim manoeuvre calibrate` and
+//! `injury-sim manoeuvre map j-turn --passengers 0..3 --speeds 6:12:0.25`
+//! (src/cli/manoeuvre_map.rs): the three-wheeler's rollover manoeuvres
+//! (src/vehicle).
 
 use super::data_root::data_root;
 use clap::{Args as ClapArgs, ValueEnum};
@@ -13,7 +15,7 @@ use injury_sim::vehicle::calibrate::{calibrate, sensitivity, write_calibration};
 use injury_sim::vehicle::data::{TriggerMode, Wheel};
 use injury_sim::vehicle::impact::{SideImpact, DEFAULT_START_S};
 use injury_sim::vehicle::report::{refined, write_run, write_search, write_table};
-use injury_sim::vehicle::road::{PotholeSpec, Road, Side};
+use injury_sim::vehicle::road::{Kerb, PotholeSpec, Road, Side};
 use injury_sim::vehicle::run::Run;
 use injury_sim::vehicle::search::Search;
 use injury_sim::vehicle::sis::linear_range;
@@ -35,15 +37,19 @@ pub struct Args {
     /// What to run.
     #[arg(value_enum)]
     kind: Kind,
-    /// Passengers behind the driver, 0..3 (Table 2 rows).
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
-    passengers: i64,
+    /// With `map`: the manoeuvre to map.
+    #[arg(value_enum)]
+    pub(super) mapped: Option<Mapped>,
+    /// Passengers behind the driver, 0..3 (Table 2 rows); with `map` also a
+    /// range, e.g. 0..3 (both ends included).
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub(super) passengers: String,
     /// Entrance speed, m/s.
     #[arg(long, allow_hyphen_values = true)]
-    speed: Option<f64>,
+    pub(super) speed: Option<f64>,
     /// Search for the lowest entrance speed at which a wheel lifts.
     #[arg(long)]
-    find_lift: bool,
+    pub(super) find_lift: bool,
     /// Steer scale of the J-turn and RER.
     #[arg(long, value_enum, default_value_t = InputsArg::Table3)]
     inputs: InputsArg,
@@ -97,9 +103,28 @@ pub struct Args {
     /// (default: where it is when the steer reaches its hold).
     #[arg(long, allow_hyphen_values = true)]
     pothole_at: Option<f64>,
+    /// With `map`: entrance speeds START:END:STEP (m/s), e.g. 6:12:0.25.
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) speeds: Option<String>,
+    /// With `map`: heights of the shield edge's rear ends, m, START:END:STEP
+    /// or one value (default: the body-contact file's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) shield_height: Option<String>,
+    /// With `map`: half-widths of the shield edge's rear ends, m,
+    /// START:END:STEP or one value (default: the body-contact file's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) shield_half_width: Option<String>,
+    /// With `map`: runs at once (default: every core).
+    #[arg(long)]
+    pub(super) jobs: Option<usize>,
+    /// A kerb along the initial path on the outer side of the first steer
+    /// (the side a positive --side-impact pushes toward): HEIGHT@DISTANCE,
+    /// m, the face DISTANCE from the path's centreline, e.g. 0.15@1.0.
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) kerb: Option<String>,
     /// Output folder (default: reports/manoeuvre/<run>).
     #[arg(long)]
-    out: Option<PathBuf>,
+    pub(super) out: Option<PathBuf>,
 }
 
 /// The positional choice of `injury-sim manoeuvre`.
@@ -117,6 +142,32 @@ enum Kind {
     Table,
     /// Fit the tuning parameters to the paper and write them into the vehicle data file.
     Calibrate,
+    /// A rollover map of one manoeuvre over passengers (and shield edges) and speeds.
+    Map,
+}
+
+/// The manoeuvres `map` can map.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+pub(super) enum Mapped {
+    /// Sine with increasing steer.
+    Sis,
+    /// J-turn.
+    JTurn,
+    /// Road-edge recovery.
+    Rer,
+    /// Straight ahead (with a lateral impact, a pothole or a kerb).
+    Straight,
+}
+
+impl From<Mapped> for Manoeuvre {
+    fn from(m: Mapped) -> Self {
+        match m {
+            Mapped::Sis => Manoeuvre::Sis,
+            Mapped::JTurn => Manoeuvre::JTurn,
+            Mapped::Rer => Manoeuvre::Rer,
+            Mapped::Straight => Manoeuvre::Straight,
+        }
+    }
 }
 
 /// The choices of `--inputs`, named as [`Inputs::name`].
@@ -158,7 +209,7 @@ impl From<TriggerArg> for TriggerMode {
     }
 }
 
-fn load(args: &Args) -> Result<DynamicsFile, String> {
+pub(super) fn load(args: &Args) -> Result<DynamicsFile, String> {
     let path = match &args.vehicle {
         Some(p) => p.clone(),
         None => data_root(DYNAMICS_FILE)?.join(DYNAMICS_FILE),
@@ -201,7 +252,7 @@ fn side_impact(args: &Args, cg_height_m: f64) -> Result<Option<SideImpact>, Stri
 }
 
 /// The pothole of the options, if any: "DEPTH@inner" or "DEPTH@outer".
-fn pothole(args: &Args) -> Result<Option<PotholeSpec>, String> {
+pub(super) fn pothole(args: &Args) -> Result<Option<PotholeSpec>, String> {
     let Some(text) = &args.pothole else {
         return Ok(None);
     };
@@ -225,12 +276,85 @@ fn pothole(args: &Args) -> Result<Option<PotholeSpec>, String> {
     }))
 }
 
-fn passengers(p: i64) -> Result<u32, String> {
-    if (0..=3).contains(&p) {
-        Ok(p as u32)
-    } else {
-        Err(format!("--passengers {p}: expected 0, 1, 2 or 3"))
+/// A passenger count, 0..3.
+pub(super) fn passengers(p: &str) -> Result<u32, String> {
+    match p.trim().parse::<u32>() {
+        Ok(n) if n <= 3 => Ok(n),
+        _ => Err(format!("--passengers {p}: expected 0, 1, 2 or 3")),
     }
+}
+
+/// The body-contact data of the options (None: `--no-body-contact`).
+pub(super) fn body_data(args: &Args) -> Result<Option<BodyContactData>, String> {
+    if args.no_body_contact {
+        return Ok(None);
+    }
+    let path = match &args.body_contact {
+        Some(p) => p.clone(),
+        None => data_root(BODY_CONTACT_FILE)?.join(BODY_CONTACT_FILE),
+    };
+    BodyContactData::load(&path)
+        .map(Some)
+        .map_err(|e| e.to_string())
+}
+
+/// The scenario of the options for `manoeuvre` with `p` passengers and the
+/// body contacts `body`; also the steer inputs used.
+pub(super) fn scenario(
+    args: &Args,
+    file: &DynamicsFile,
+    manoeuvre: Manoeuvre,
+    p: u32,
+    body: Option<&BodyContactData>,
+) -> Result<(Scenario, Inputs), String> {
+    let inputs = Inputs::from(args.inputs);
+    let tuning = if args.uncalibrated {
+        file.estimates()
+    } else {
+        file.tuning()
+    };
+    let vehicle = Vehicle::new(file, p, tuning).map_err(|e| e.to_string())?;
+    let (scale, _) = steer_scale(file, &vehicle, inputs).map_err(|e| e.to_string())?;
+    let mut scenario = Scenario::new(file, vehicle, manoeuvre, scale);
+    if let Some(data) = body {
+        scenario = scenario.with_body_contacts(data);
+    }
+    if args.mirror {
+        scenario.sense = 1.0;
+    }
+    if let Some(impact) = side_impact(args, scenario.vehicle.cg_height_m)? {
+        scenario = scenario.with_impact(impact).map_err(|e| format!("--{e}"))?;
+    }
+    if let Some(t) = args.rer_trigger {
+        scenario.data.rer_trigger = t.into();
+    }
+    if let Some(text) = &args.kerb {
+        if args.pothole.is_some() {
+            return Err("--kerb and --pothole: give one of them (the road has one feature)".into());
+        }
+        let bad = || format!("--kerb {text:?}: expected HEIGHT@DISTANCE in m, e.g. 0.15@1.0");
+        let (h, d) = text.split_once('@').ok_or_else(bad)?;
+        let number = |x: &str| x.trim().parse::<f64>().map_err(|_| bad());
+        let v = &scenario.vehicle;
+        let kerb = Kerb::beside_path(
+            number(h)?,
+            number(d)?,
+            -scenario.sense,
+            v.rolling_radius_m,
+            v.track_m / 2.0,
+        )
+        .map_err(|e| format!("--{e}"))?;
+        scenario.road = Road::Kerb(kerb);
+    }
+    if let Some(th) = args.rer_threshold {
+        if !(th.is_finite() && th > 0.0) {
+            return Err(format!(
+                "--rer-threshold {th}: must be a positive roll rate in deg/s"
+            ));
+        }
+        scenario.data.rer_trigger_deg_s = th;
+    }
+    Ok((scenario, inputs))
 }
 
 /// Runs the command.
@@ -242,43 +366,18 @@ pub fn execute(args: Args) -> Result<(), String> {
         Kind::Straight => Manoeuvre::Straight,
         Kind::Table => return run_table(&args),
         Kind::Calibrate => return run_calibrate(&args),
+        Kind::Map => return super::manoeuvre_map::execute(&args),
     };
+    if args.mapped.is_some() {
+        return Err(format!(
+            "manoeuvre {}: a second manoeuvre is given only after `map`",
+            manoeuvre.name()
+        ));
+    }
     let file = load(&args)?;
-    let p = passengers(args.passengers)?;
-    let inputs = Inputs::from(args.inputs);
-    let tuning = if args.uncalibrated {
-        file.estimates()
-    } else {
-        file.tuning()
-    };
-    let vehicle = Vehicle::new(&file, p, tuning).map_err(|e| e.to_string())?;
-    let (scale, _) = steer_scale(&file, &vehicle, inputs).map_err(|e| e.to_string())?;
-    let mut scenario = Scenario::new(&file, vehicle, manoeuvre, scale);
-    if !args.no_body_contact {
-        let path = match &args.body_contact {
-            Some(p) => p.clone(),
-            None => data_root(BODY_CONTACT_FILE)?.join(BODY_CONTACT_FILE),
-        };
-        let data = BodyContactData::load(&path).map_err(|e| e.to_string())?;
-        scenario = scenario.with_body_contacts(&data);
-    }
-    if args.mirror {
-        scenario.sense = 1.0;
-    }
-    if let Some(impact) = side_impact(&args, scenario.vehicle.cg_height_m)? {
-        scenario = scenario.with_impact(impact).map_err(|e| format!("--{e}"))?;
-    }
-    if let Some(t) = args.rer_trigger {
-        scenario.data.rer_trigger = t.into();
-    }
-    if let Some(th) = args.rer_threshold {
-        if !(th.is_finite() && th > 0.0) {
-            return Err(format!(
-                "--rer-threshold {th}: must be a positive roll rate in deg/s"
-            ));
-        }
-        scenario.data.rer_trigger_deg_s = th;
-    }
+    let p = passengers(&args.passengers)?;
+    let body = body_data(&args)?;
+    let (mut scenario, inputs) = scenario(&args, &file, manoeuvre, p, body.as_ref())?;
     let name = run_name(&args, manoeuvre, p, inputs);
     let (speed, found) = if args.find_lift {
         let s = search(&scenario).map_err(|e| e.to_string())?;
@@ -342,6 +441,17 @@ pub fn execute(args: Args) -> Result<(), String> {
 /// other option that changes the result, so that runs with different
 /// options never share a folder.
 fn run_name(args: &Args, manoeuvre: Manoeuvre, p: u32, inputs: Inputs) -> String {
+    format!(
+        "{}-{p}p-{}{}",
+        manoeuvre.name(),
+        inputs.name(),
+        option_tags(args)
+    )
+}
+
+/// `-TAG` for every option besides the manoeuvre, passengers, inputs and
+/// speed that changes a run's result.
+pub(super) fn option_tags(args: &Args) -> String {
     let stem = |f: &Path| {
         f.file_stem()
             .unwrap_or_default()
@@ -381,13 +491,18 @@ fn run_name(args: &Args, manoeuvre: Manoeuvre, p: u32, inputs: Inputs) -> String
             .as_ref()
             .and(args.pothole_at)
             .map(|a| format!("at{a}m")),
+        args.kerb.as_ref().map(|k| format!("kerb{}", k.trim())),
+        args.shield_height
+            .as_ref()
+            .map(|h| format!("shield_h{}", h.trim())),
+        args.shield_half_width
+            .as_ref()
+            .map(|w| format!("shield_w{}", w.trim())),
     ];
-    let mut name = format!("{}-{p}p-{}", manoeuvre.name(), inputs.name());
-    for t in tags.into_iter().flatten() {
-        name.push('-');
-        name.push_str(&t);
-    }
-    name
+    tags.into_iter()
+        .flatten()
+        .map(|t| format!("-{t}"))
+        .collect()
 }
 
 fn summary(
@@ -462,6 +577,15 @@ fn summary(
                 SummaryRow::new("outcome", run.end_s, "s").note("recovered (no wheel lifted)"),
             );
         }
+    }
+    if let Road::Kerb(k) = &s.road {
+        rows.push(
+            SummaryRow::new("kerb height", k.height_m, "m").note(&format!(
+                "face {:.2} m from the path, on the {}",
+                k.offset_m,
+                if k.normal.y > 0.0 { "left" } else { "right" }
+            )),
+        );
     }
     if let Road::Pothole(p) = &s.road {
         rows.push(
