@@ -4,7 +4,7 @@
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 /// Velocity of a kinematic body over time.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum VelocityProfile {
     /// v(t) = v0 − a·t·v̂0 until the body stops.
     Braking { v0: Vector3<f64>, deceleration: f64 },
@@ -13,7 +13,7 @@ pub enum VelocityProfile {
 }
 
 /// A rigid body moving on a prescribed path; its rotation is constant.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct KinematicBody {
     pub name: String,
     pub start: Isometry3<f64>,
@@ -34,6 +34,29 @@ impl KinematicBody {
             VelocityProfile::Table(rows) => {
                 let v = interpolate(rows, t);
                 Vector3::new(v[0], v[1], v[2])
+            }
+        }
+    }
+
+    /// Acceleration at time t, m/s²: the derivative of the profile (the
+    /// braking deceleration until the body stops; a table's slope, zero
+    /// beyond its ends).
+    pub fn acceleration(&self, t: f64) -> Vector3<f64> {
+        match &self.profile {
+            VelocityProfile::Braking { v0, deceleration } => {
+                let speed = v0.norm();
+                if speed == 0.0 || *deceleration * t >= speed {
+                    return Vector3::zeros();
+                }
+                v0 * (-deceleration / speed)
+            }
+            VelocityProfile::Table(rows) => {
+                let i = rows.partition_point(|r| r[0] <= t);
+                if i == 0 || i == rows.len() {
+                    return Vector3::zeros();
+                }
+                let (a, b) = (rows[i - 1], rows[i]);
+                Vector3::new(b[1] - a[1], b[2] - a[2], b[3] - a[3]) / (b[0] - a[0])
             }
         }
     }
@@ -75,7 +98,7 @@ impl KinematicBody {
 }
 
 /// Vehicle acceleration a(t) in a vehicle-frame case.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Pulse {
     /// a = (π Δv / 2T) sin(π t / T).
     HalfSine {
@@ -107,6 +130,41 @@ impl Pulse {
                 Vector3::new(a[0], a[1], a[2])
             }
             _ => Vector3::zeros(),
+        }
+    }
+}
+
+impl Pulse {
+    /// Velocity change of the vehicle from t = 0 to t, m/s: the exact
+    /// integral of [`Pulse::acceleration`].
+    pub fn velocity_change(&self, t: f64) -> Vector3<f64> {
+        use std::f64::consts::PI;
+        match self {
+            Pulse::HalfSine { delta_v, duration } => {
+                let s = t.clamp(0.0, *duration) / duration;
+                delta_v * (0.5 * (1.0 - (PI * s).cos()))
+            }
+            Pulse::Haversine { delta_v, duration } => {
+                let s = t.clamp(0.0, *duration) / duration;
+                delta_v * (s - (2.0 * PI * s).sin() / (2.0 * PI))
+            }
+            Pulse::Table(rows) => {
+                let end = t.min(rows[rows.len() - 1][0]);
+                let mut dv = Vector3::zeros();
+                let mut prev = rows[0];
+                let at = |r: [f64; 4]| Vector3::new(r[1], r[2], r[3]);
+                for &r in rows.iter().skip(1) {
+                    if prev[0] >= end {
+                        break;
+                    }
+                    let upto = r[0].min(end);
+                    let a_upto =
+                        at(prev) + (at(r) - at(prev)) * ((upto - prev[0]) / (r[0] - prev[0]));
+                    dv += 0.5 * (at(prev) + a_upto) * (upto - prev[0]);
+                    prev = r;
+                }
+                dv
+            }
         }
     }
 }
@@ -174,6 +232,39 @@ mod tests {
                 })
                 .sum();
             assert!((s - dv.x).abs() < 1e-6, "{s}");
+            assert!((p.velocity_change(0.1).x - dv.x).abs() < 1e-12);
+            assert!((p.velocity_change(0.5).x - dv.x).abs() < 1e-12);
+            assert_eq!(p.velocity_change(0.0).x, 0.0);
         }
+    }
+
+    /// The velocity change of a table pulse and the acceleration of a table
+    /// profile against the hand-computed trapezoid and slopes.
+    #[test]
+    fn tables_integrate_and_differentiate_exactly() {
+        let p = Pulse::Table(vec![
+            [0.0, 0.0, 0.0, 0.0],
+            [0.01, -100.0, 0.0, 0.0],
+            [0.03, 0.0, 0.0, 0.0],
+        ]);
+        // ½·0.01·(−100) + ½·0.01·(−100 − 50) at t = 0.02.
+        assert!((p.velocity_change(0.02).x - (-0.5 - 0.75)).abs() < 1e-12);
+        assert!((p.velocity_change(1.0).x - (-0.5 - 1.0)).abs() < 1e-12);
+        let k = KinematicBody {
+            name: "v".into(),
+            start: Isometry3::identity(),
+            profile: VelocityProfile::Table(vec![[0.0, 10.0, 0.0, 0.0], [2.0, 6.0, 0.0, 0.0]]),
+        };
+        assert_eq!(k.acceleration(1.0).x, -2.0);
+        assert_eq!(k.acceleration(3.0).x, 0.0);
+        let b = KinematicBody {
+            profile: VelocityProfile::Braking {
+                v0: Vector3::new(10.0, 0.0, 0.0),
+                deceleration: 2.0,
+            },
+            ..k
+        };
+        assert_eq!(b.acceleration(1.0).x, -2.0);
+        assert_eq!(b.acceleration(5.0).x, 0.0);
     }
 }

@@ -48,14 +48,19 @@ pub struct System {
 pub fn assemble(case: &CaseFile) -> Result<System, ModelError> {
     let mut run = run_settings(case)?;
     let (model, initial) = tree::build(case)?;
-    let kinematics = case.kinematics.iter().map(kinematic).collect();
+    let kinematics: Vec<KinematicBody> = case.kinematics.iter().map(kinematic).collect();
     let contact = contacts::build(case, &model, &kinematics_names(case), run.time_step)?;
     run.stop = stop_rule(case, &contact)?;
     let mut at_start = crate::dynamics::Data::new(&model);
     crate::dynamics::kinematics::forward(&model, &initial, &mut at_start);
     let belts = belts::build(case, &model, &at_start.pose)?;
-    let sensors = zeroed_gauges(&at_start, &sensors::build(case, &model, &contact, &belts)?);
     let pulse = case.pulse.as_ref().map(pulse);
+    let motion = sensors::Motion {
+        kinematics: &kinematics,
+        pulse: pulse.as_ref(),
+    };
+    let built = sensors::build(case, &model, &contact, &belts, &motion)?;
+    let sensors = zeroed_gauges(&at_start, &built);
     Ok(System {
         model,
         initial,

@@ -3,16 +3,25 @@
 use crate::contact::set::ContactModel;
 use crate::dynamics::{JointType, Model};
 use crate::model::{self, CaseFile, ModelError};
+use crate::motion::{KinematicBody, Pulse};
 use crate::restraint::BeltModel;
-use crate::sensors::{LoadSide, Marker, Sensor, SensorKind};
+use crate::sensors::{LoadSide, Marker, Sensor, SensorKind, VehicleMotion};
 use nalgebra::Point3;
 
-/// Builds the sensor list of a case, in file order.
+/// The prescribed motions a vehicle sensor reads.
+pub struct Motion<'a> {
+    pub kinematics: &'a [KinematicBody],
+    pub pulse: Option<&'a Pulse>,
+}
+
+/// Builds the sensor list of a case, in file order; no two sensors may
+/// give the same column.
 pub fn build(
     case: &CaseFile,
     model: &Model,
     contact: &ContactModel,
     belts: &[BeltModel],
+    motion: &Motion,
 ) -> Result<Vec<Sensor>, ModelError> {
     let mut out: Vec<Sensor> = Vec::new();
     for s in &case.sensors {
@@ -55,6 +64,10 @@ pub fn build(
                 body: body("body", b)?,
                 point: Point3::from(*point),
             },
+            model::SensorKind::AngularRate { body: b } => SensorKind::AngularRate {
+                body: body("body", b)?,
+            },
+            model::SensorKind::Vehicle { kinematic } => vehicle(s, kinematic.as_deref(), motion)?,
             model::SensorKind::Position { body: b, point } => SensorKind::Position {
                 marker: marker("body", b, point)?,
             },
@@ -81,9 +94,22 @@ pub fn build(
                     point: at,
                 }
             }
-            model::SensorKind::JointAngle { joint } => SensorKind::JointAngle {
-                joint: joint_index(joint)?,
-            },
+            model::SensorKind::JointAngle { joint, coordinates } => {
+                let j = joint_index(joint)?;
+                let n = model.joints[j].kind.nv();
+                if !coordinates.is_empty() && coordinates.len() != n {
+                    return Err(ModelError::invalid(
+                        &s.file,
+                        format!("sensor '{}' coordinates", s.name),
+                        coordinates,
+                        format!("joint '{joint}' has {n} coordinates: name each once"),
+                    ));
+                }
+                SensorKind::JointAngle {
+                    joint: j,
+                    coordinates: coordinates.clone(),
+                }
+            }
             model::SensorKind::ContactForce { contact: name } => {
                 let g = contact
                     .groups
@@ -131,18 +157,50 @@ pub fn build(
                 }
             }
         };
-        if out.iter().any(|o| o.name == s.name) {
+        let sensor = Sensor {
+            name: s.name.clone(),
+            kind,
+        };
+        let columns = sensor.columns(model);
+        let taken = out
+            .iter()
+            .flat_map(|o| o.columns(model))
+            .find(|c| columns.contains(c));
+        if let Some(column) = taken {
             return Err(ModelError::invalid(
                 &s.file,
                 "sensor.name",
                 &s.name,
-                "two sensors have this name",
+                format!("another sensor already gives the column '{column}' (sensors of one kind need names of their own)"),
             ));
         }
-        out.push(Sensor {
-            name: s.name.clone(),
-            kind,
-        });
+        out.push(sensor);
     }
     Ok(out)
+}
+
+/// A vehicle sensor: the kinematic body `kinematic`, or the crash pulse
+/// (none in a case without `[pulse]`).
+fn vehicle(
+    s: &model::Sensor,
+    kinematic: Option<&str>,
+    motion: &Motion,
+) -> Result<SensorKind, ModelError> {
+    let found = match kinematic {
+        Some(name) => motion
+            .kinematics
+            .iter()
+            .find(|k| k.name == name)
+            .map(|k| VehicleMotion::Kinematic(k.clone()))
+            .ok_or_else(|| {
+                ModelError::invalid(
+                    &s.file,
+                    format!("sensor '{}' kinematic", s.name),
+                    name,
+                    "no [[kinematic]] of that name",
+                )
+            })?,
+        None => VehicleMotion::Pulse(motion.pulse.cloned()),
+    };
+    Ok(SensorKind::Vehicle(found))
 }

@@ -27,7 +27,7 @@ pub const HEADFORM: &str = "dummies/headform_adult.toml";
 /// Its body, free joint and accelerometer (headform_adult.toml).
 const BODY: &str = "headform";
 const JOINT: &str = "headform_free";
-const ACCELEROMETER: &str = "headform";
+const ACCELEROMETER: &str = "head";
 /// The one contact group: the headform against every front surface.
 const CONTACT: &str = "headform_vehicle";
 /// Headform radius, m: Ø 165 mm (GTR 9 §7.4; headform_adult.toml).

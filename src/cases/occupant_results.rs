@@ -154,7 +154,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         &rating::CHEST_DEFLECTION,
     ));
 
-    let neck = |a: &str| t.filtered(&format!("upper_neck_{a}"), Cfc::C600);
+    let neck = |a: &str| t.filtered(&format!("neck_upper_{a}"), Cfc::C600);
     let (fx, fz, my) = (neck("fx")?, neck("fz")?, neck("my")?);
     let n = nij(&fx, &fz, &my, NIJ_HYBRID3_50M, HYBRID3_CONDYLE_OFFSET).map_err(err("Nij"))?;
     rows.push(rated(
@@ -187,8 +187,8 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
     let mut femur_kn = Vec::new();
     let mut curves = Vec::new();
     let mut knee_kn = Vec::new();
-    for (side, s) in [("left", "l"), ("right", "r")] {
-        let fz = t.filtered(&format!("femur_{s}_fz"), Cfc::C600)?;
+    for side in ["left", "right"] {
+        let fz = t.filtered(&format!("femur_{side}_fz"), Cfc::C600)?;
         let f = femur(&fz, DurationMode::Cumulative).map_err(err("femur"))?;
         let p = f.peak_compression;
         rows.push(rated(
@@ -236,7 +236,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         ));
         knee_kn.push(knee.map(|v| v / 1000.0));
         for cell in ["upper", "lower"] {
-            let c = |a: &str| t.filtered(&format!("tibia_{cell}_{s}_{a}"), Cfc::C600);
+            let c = |a: &str| t.filtered(&format!("tibia_{cell}_{side}_{a}"), Cfc::C600);
             let fz = c("fz")?;
             let ti = tibia_index_series(&c("mx")?, &c("my")?, &fz, HYBRID3_50M, false)
                 .map_err(err("tibia index"))?;

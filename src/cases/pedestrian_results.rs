@@ -184,7 +184,7 @@ pub fn evaluate(
             legs.tibia_moment_nm
                 .push((format!("{side} {cell}"), tibia.bending));
         }
-        if let Ok(a) = t.filtered(&format!("tibia_accel_{side}_ay"), Cfc::C180) {
+        if let Ok(a) = t.filtered(&format!("tibia_upper_{side}_ay"), Cfc::C180) {
             let a = a.map(|v| v / G);
             rows.push(
                 rated(
@@ -201,7 +201,7 @@ pub fn evaluate(
             );
             legs.tibia_accel_g.push((side.to_string(), a));
         }
-        let bend = t.filtered(&format!("knee_{side}_q1"), Cfc::C180)?;
+        let bend = t.filtered(&format!("knee_{side}_bending"), Cfc::C180)?;
         legs.knee_bending_deg.push(bend.map(f64::to_degrees));
         rows.push(
             rated(
@@ -213,7 +213,7 @@ pub fn evaluate(
             )
             .note("ligament failure ≈ 16° (LLMS knee study)"),
         );
-        let shear = t.filtered(&format!("knee_shear_{side}_q0"), Cfc::C180)?;
+        let shear = t.filtered(&format!("knee_{side}_shear"), Cfc::C180)?;
         legs.knee_shear_mm.push(shear.map(|v| v * 1000.0));
         rows.push(
             rated(

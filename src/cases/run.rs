@@ -2,6 +2,7 @@
 //! load, assemble, run (recording kinematics snapshots). A run that fails
 //! part-way still writes the channels it computed.
 
+use crate::report::channel_info::{FILTERED_FILE, RAW_FILE};
 use crate::report::{self, ChannelList, Scene, Snapshot, SnapshotRecorder, SNAPSHOT_INTERVAL};
 use crate::simulate::Channels;
 use crate::{assemble, model, simulate};
@@ -69,12 +70,20 @@ fn belt_segments(system: &assemble::System) -> Vec<(String, String)> {
     out
 }
 
-/// Writes `channels` to `out/channels.csv` and their description `info`
-/// to `out/channels.json`.
+/// Writes `channels` to `out/channels.csv`, each at its CFC class to
+/// `out/channels_filtered.csv` (when there are two samples to filter), and
+/// their description `info` to `out/channels.json`.
 pub fn write_channels(out: &Path, channels: &Channels, info: &ChannelList) -> Result<(), String> {
-    let csv = out.join("channels.csv");
+    let csv = out.join(RAW_FILE);
     report::write_channels(&csv, channels)
         .map_err(|e| format!("{}: cannot write: {e}", csv.display()))?;
+    if channels.rows.len() >= 2 {
+        let path = out.join(FILTERED_FILE);
+        let filtered = report::filter_channels(channels, info)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        report::write_channels(&path, &filtered)
+            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
     let json = out.join("channels.json");
     info.write(&json)
         .map_err(|e| format!("{}: cannot write: {e}", json.display()))

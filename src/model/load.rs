@@ -187,6 +187,14 @@ fn patch<T: Element>(
     path: &Path,
     field: &str,
 ) -> Result<bool, ModelError> {
+    if items.iter().filter(|x| x.name() == name).count() > 1 {
+        return Err(ModelError::invalid(
+            path,
+            field,
+            name,
+            "several elements have this name (sensors of different kinds may share one): an override cannot tell them apart",
+        ));
+    }
     let Some(item) = items.iter_mut().find(|x| x.name() == name) else {
         return Ok(false);
     };

@@ -483,6 +483,9 @@ pub struct Pretension {
 #[derive(Debug, Clone, Deserialize, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct Sensor {
+    /// What it measures where, e.g. `femur_left`: the prefix of its columns.
+    /// Sensors of different kinds may share a name when their columns differ
+    /// (the upper tibia's accelerometer and load cell).
     pub name: String,
     #[serde(flatten)]
     pub kind: SensorKind,
@@ -520,8 +523,22 @@ pub enum SensorKind {
         point_b: Vec3,
     },
     /// Coordinates of a joint: angle (rad) or translation (m) per degree of
-    /// freedom; rotation vector (rad) for spherical joints.
-    JointAngle { joint: String },
+    /// freedom; rotation vector (rad) for spherical joints. `coordinates`
+    /// names them in joint order (column `NAME_<coordinate>`, e.g.
+    /// `knee_left_flexion`); without it they are `q0`, `q1`, ….
+    JointAngle {
+        joint: String,
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        coordinates: Vec<String>,
+    },
+    /// Angular velocity (rad/s) and angular acceleration (rad/s²) of a body,
+    /// in its SAE J211 axes, and their resultants.
+    AngularRate { body: String },
+    /// The vehicle's motion in SAE J211 vehicle axes (x forward, y right,
+    /// z down): acceleration (m/s²) and velocity (m/s) of the kinematic body
+    /// `kinematic`, or, without it, the crash pulse (`[pulse]`; zero in a
+    /// case without one) and the velocity change it has made since t = 0.
+    Vehicle { kinematic: Option<String> },
     /// Total force of a `[[contact]]` entry on its side a, world axes, N,
     /// and its magnitude.
     ContactForce { contact: String },

@@ -2,26 +2,41 @@
 //! filtering and, for a channel of a known dummy, its ISO/TS 13499 code —
 //! written beside it as `channels.json` and read back by the ISO-MME export.
 
-use super::iso_mme::dummies::{channel_class, Dummy};
+use super::iso_mme::dummies::{channel_class, location, Dummy};
 use crate::assemble::System;
 use crate::dynamics::JointType;
-use crate::sensors::{LoadSide, Marker, SensorKind};
+use crate::sensors::{LoadSide, Marker, Sensor, SensorKind, VehicleMotion};
 use crate::signal::units::split_header;
+use crate::signal::Cfc;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// Every column of a run's channels.csv, in file order.
+/// The raw channel file.
+pub const RAW_FILE: &str = "channels.csv";
+/// The filtered channel file.
+pub const FILTERED_FILE: &str = "channels_filtered.csv";
+
+/// Every column of a run's channels.csv and channels_filtered.csv, in file order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ChannelList {
-    /// The file described.
-    pub file: String,
+    /// The files described and what each holds.
+    pub files: Vec<FileInfo>,
     /// The dummy the ISO codes are for (none when no known dummy is in the case).
     pub dummy: Option<String>,
     /// One entry per column, `time` first.
     pub channels: Vec<ChannelInfo>,
 }
 
-/// One column of channels.csv.
+/// One channel file of a report folder.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FileInfo {
+    /// Its name in the folder.
+    pub file: String,
+    /// What it holds.
+    pub holds: String,
+}
+
+/// One column of channels.csv (and of channels_filtered.csv: same columns).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ChannelInfo {
     /// The column header without its unit, e.g. `femur_left_fz`.
@@ -34,6 +49,15 @@ pub struct ChannelInfo {
     pub sign: String,
     /// channels.csv holds every channel as simulated: "raw, unfiltered".
     pub filter: String,
+    /// SAE J211-1 channel class of the column in channels_filtered.csv
+    /// (none: copied unfiltered).
+    pub cfc: Option<u32>,
+    /// What channels_filtered.csv holds in this column.
+    pub filtered: String,
+    /// For a resultant: its three components (in channels_filtered.csv the
+    /// resultant of the filtered components, as SAE J211-1 combines them).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub resultant_of: Option<[String; 3]>,
     /// Its ISO-MME export, for a dummy channel.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub iso: Option<IsoChannel>,
@@ -44,14 +68,15 @@ pub struct ChannelInfo {
 pub struct IsoChannel {
     /// The unfiltered channel's ISO/TS 13499 code (filter class `0`).
     pub code: String,
-    /// SAE J211-1 channel class of the filtered copy (none: unfiltered only).
-    pub cfc: Option<u32>,
     /// Factor into SAE J211 axes: −1 for the y and z of a case-frame (z up) position.
     pub scale: f64,
 }
 
 /// Frame of positions and contact forces.
 const CASE_FRAME: &str = "case frame: x forward, y left, z up (the ground in a pedestrian case, the vehicle in an occupant case)";
+
+/// Frame of the vehicle sensor.
+const VEHICLE_FRAME: &str = "SAE J211 vehicle axes (x forward, y right, z down)";
 
 impl ChannelList {
     /// Describes the columns of `system`'s channels, named `names` (with units).
@@ -61,25 +86,49 @@ impl ChannelList {
         let mut columns = names.iter().map(|n| split_header(n));
         let mut channels = Vec::new();
         if let Some((name, unit)) = columns.next() {
-            channels.push(info(name, unit, "time", "seconds from t = 0", None));
+            channels.push(info(name, unit, "time", "seconds from t = 0"));
         }
         for s in &system.sensors {
-            for (k, (name, unit)) in columns
+            let taken: Vec<_> = columns
                 .by_ref()
                 .take(s.columns(&system.model).len())
-                .enumerate()
-            {
+                .collect();
+            for (k, &(name, unit)) in taken.iter().enumerate() {
                 let (frame, sign) = meaning(system, &s.kind, k);
-                let iso = dummy.and_then(|d| iso_channel(d, &s.name, &s.kind, k));
-                channels.push(info(name, unit, &frame, &sign, iso));
+                let mut c = info(name, unit, &frame, &sign);
+                if let Some((dimension, axis)) = dimension(&s.kind, k) {
+                    c.cfc = class(s, dimension).map(|c| c.hz() as u32);
+                    if axis == 'R' {
+                        c.resultant_of = Some([3, 2, 1].map(|d| taken[k - d].0.to_string()));
+                    }
+                    c.iso = dummy.and_then(|d| iso_channel(d, s, dimension, axis, k));
+                }
+                c.filtered = match (&c.resultant_of, c.cfc) {
+                    (Some(_), Some(hz)) => format!("resultant of the CFC {hz} components"),
+                    (Some(_), None) => "resultant of the unfiltered components".into(),
+                    (None, Some(hz)) => format!("CFC {hz} (SAE J211-1 Annex A, phaseless 4-pole)"),
+                    (None, None) => {
+                        "copied unfiltered: SAE J211-1 gives this channel no class".into()
+                    }
+                };
+                channels.push(c);
             }
         }
         for (name, unit) in columns {
             let sign = "energy account: kinetic + potential + elastic + dissipated − external work = initial energy; balance error is what is left";
-            channels.push(info(name, unit, "whole system", sign, None));
+            channels.push(info(name, unit, "whole system", sign));
         }
         ChannelList {
-            file: "channels.csv".into(),
+            files: vec![
+                FileInfo {
+                    file: RAW_FILE.into(),
+                    holds: "every channel as simulated, raw and unfiltered".into(),
+                },
+                FileInfo {
+                    file: FILTERED_FILE.into(),
+                    holds: "the same columns and times, each channel filtered at its SAE J211-1 class (cfc), resultants recombined from the filtered components, channels without a class copied unfiltered (filtered)".into(),
+                },
+            ],
             dummy: dummy.map(|d| d.name.to_string()),
             channels,
         }
@@ -105,20 +154,59 @@ impl ChannelList {
     }
 }
 
-fn info(
-    name: &str,
-    unit: Option<&str>,
-    frame: &str,
-    sign: &str,
-    iso: Option<IsoChannel>,
-) -> ChannelInfo {
+/// The SAE J211-1 class of `hz`, if it is one.
+pub fn cfc_of(hz: u32) -> Option<Cfc> {
+    [Cfc::C1000, Cfc::C600, Cfc::C180, Cfc::C60]
+        .into_iter()
+        .find(|c| c.hz() == f64::from(hz))
+}
+
+fn info(name: &str, unit: Option<&str>, frame: &str, sign: &str) -> ChannelInfo {
     ChannelInfo {
         name: name.to_string(),
         unit: unit.unwrap_or("").to_string(),
         frame: frame.to_string(),
         sign: sign.to_string(),
         filter: "raw, unfiltered".to_string(),
-        iso,
+        cfc: None,
+        filtered: "copied unfiltered".to_string(),
+        resultant_of: None,
+        iso: None,
+    }
+}
+
+/// ISO/TS 13499 physical dimension and direction (`X`, `Y`, `Z`, `R`
+/// resultant) of column `k` of a sensor of kind `kind`, where it has one.
+fn dimension(kind: &SensorKind, k: usize) -> Option<(&'static str, char)> {
+    let xyzr = ['X', 'Y', 'Z', 'R'];
+    match kind {
+        SensorKind::Accelerometer { .. } => Some(("AC", xyzr[k])),
+        SensorKind::AngularRate { .. } => Some((if k < 4 { "AV" } else { "AA" }, xyzr[k % 4])),
+        SensorKind::LoadCell { .. } => Some((if k < 3 { "FO" } else { "MO" }, xyzr[k % 3])),
+        SensorKind::Displacement { .. } => Some(("DS", 'X')),
+        SensorKind::Position { .. } => Some(("DS", xyzr[k])),
+        SensorKind::JointAngle { .. } => Some(("AN", 'X')),
+        SensorKind::Belt { segments, .. } => Some((if k < *segments { "FO" } else { "DS" }, 'X')),
+        SensorKind::Vehicle(_) => Some((if k < 3 { "AC" } else { "VE" }, xyzr[k % 3])),
+        SensorKind::ContactForce { .. } => None,
+    }
+}
+
+/// The SAE J211-1 class of a channel of sensor `s` of physical dimension
+/// `dimension`: by its dummy location; a knee joint's coordinates CFC 180
+/// (UN GTR 9 legform: every transducer CFC 180); belt loads and the vehicle's
+/// acceleration CFC 60 (J211-1's class for belt loads and whole-vehicle
+/// comparison). Positions, other joint coordinates, velocities and the
+/// belt payout have none.
+fn class(s: &Sensor, dimension: &str) -> Option<Cfc> {
+    match (&s.kind, dimension) {
+        (SensorKind::JointAngle { .. }, _) if s.name.starts_with("knee_") => Some(Cfc::C180),
+        (SensorKind::JointAngle { .. }, _) | (SensorKind::Position { .. }, _) => None,
+        (SensorKind::Belt { .. }, "FO") => Some(Cfc::C60),
+        (SensorKind::Belt { .. }, _) => None,
+        (SensorKind::Vehicle(_), "AC") => Some(Cfc::C60),
+        (SensorKind::Vehicle(_), _) => None,
+        _ => location(&s.name).and_then(|l| channel_class(l, dimension)),
     }
 }
 
@@ -127,14 +215,52 @@ fn meaning(system: &System, kind: &SensorKind, k: usize) -> (String, String) {
     let body = |b: usize| system.model.bodies[b].name.as_str();
     let marker = |m: &Marker| m.body.map_or("world", body).to_string();
     let axis = ["x", "y", "z"];
+    let j211 = |b: usize| format!("SAE J211 body '{}' (x forward, y right, z down)", body(b));
     match kind {
+        SensorKind::Accelerometer { body: b, .. } if k == 3 => (
+            j211(*b),
+            "magnitude of the kinematic acceleration, gravity excluded".into(),
+        ),
         SensorKind::Accelerometer { body: b, .. } => (
-            format!("SAE J211 body '{}' (x forward, y right, z down)", body(*b)),
+            j211(*b),
             format!(
                 "kinematic acceleration along +{}, gravity excluded",
                 axis[k]
             ),
         ),
+        SensorKind::AngularRate { body: b } => {
+            let what = if k < 4 {
+                "angular velocity"
+            } else {
+                "angular acceleration"
+            };
+            let sign = match k % 4 {
+                3 => format!("magnitude of the {what} relative to an inertial frame"),
+                a => format!(
+                    "{what} about +{} relative to an inertial frame (right-hand rule)",
+                    axis[a]
+                ),
+            };
+            (j211(*b), sign)
+        }
+        SensorKind::Vehicle(motion) => {
+            let what = match (k < 3, motion) {
+                (true, VehicleMotion::Kinematic(_)) => {
+                    "acceleration over the ground (its prescribed velocity profile's derivative)"
+                }
+                (true, VehicleMotion::Pulse(_)) => {
+                    "acceleration of the crash pulse (negative x: a frontal deceleration)"
+                }
+                (false, VehicleMotion::Kinematic(_)) => "velocity over the ground",
+                (false, VehicleMotion::Pulse(_)) => {
+                    "velocity change since t = 0 (the crash pulse integrated)"
+                }
+            };
+            (
+                VEHICLE_FRAME.into(),
+                format!("vehicle {what}, along +{}", axis[k % 3]),
+            )
+        }
         SensorKind::LoadCell { joint, on, .. } => {
             let side = match on {
                 LoadSide::Child => body(*joint),
@@ -158,7 +284,7 @@ fn meaning(system: &System, kind: &SensorKind, k: usize) -> (String, String) {
             CASE_FRAME.into(),
             format!("{} coordinate of a point on '{}'", axis[k], marker(m)),
         ),
-        SensorKind::JointAngle { joint } => joint_meaning(system, *joint, k),
+        SensorKind::JointAngle { joint, .. } => joint_meaning(system, *joint, k),
         SensorKind::ContactForce { .. } if k < 3 => (
             CASE_FRAME.into(),
             format!("{} component of the force on the contact's side a", axis[k]),
@@ -199,16 +325,25 @@ fn joint_meaning(system: &System, joint: usize, k: usize) -> (String, String) {
     (frame, sign)
 }
 
-/// The ISO channel of column `k` of sensor `name` of dummy `d`, if it has one.
-fn iso_channel(d: &Dummy, name: &str, kind: &SensorKind, k: usize) -> Option<IsoChannel> {
-    let location = d.location(name)?;
-    let xyz = ['X', 'Y', 'Z'];
-    let (dimension, direction, scale) = match kind {
-        SensorKind::Accelerometer { .. } => ("AC", xyz[k], 1.0),
-        SensorKind::LoadCell { .. } => (if k < 3 { "FO" } else { "MO" }, xyz[k % 3], 1.0),
-        SensorKind::Displacement { .. } => ("DS", 'X', 1.0),
-        SensorKind::Position { .. } => ("DS", xyz[k], if k == 0 { 1.0 } else { -1.0 }),
-        _ => return None,
+/// The ISO channel of column `k` of sensor `s` of dummy `d`, if it has one
+/// (dummy transducers only: no joint coordinates, belts or vehicle).
+fn iso_channel(
+    d: &Dummy,
+    s: &Sensor,
+    dimension: &str,
+    direction: char,
+    k: usize,
+) -> Option<IsoChannel> {
+    if matches!(
+        s.kind,
+        SensorKind::JointAngle { .. } | SensorKind::Belt { .. } | SensorKind::Vehicle(_)
+    ) {
+        return None;
+    }
+    let location = location(&s.name)?;
+    let scale = match s.kind {
+        SensorKind::Position { .. } if k > 0 => -1.0,
+        _ => 1.0,
     };
     let [object, position] = d.placement;
     Some(IsoChannel {
@@ -216,7 +351,6 @@ fn iso_channel(d: &Dummy, name: &str, kind: &SensorKind, k: usize) -> Option<Iso
             "{object}{position}{location}{}{dimension}{direction}0",
             d.type_code
         ),
-        cfc: channel_class(location, dimension).map(|c| c.hz() as u32),
         scale,
     })
 }

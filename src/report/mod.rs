@@ -1,4 +1,4 @@
-//! Output files: channel time histories as CSV (described in
+//! Output files: channel time histories as CSV, raw and CFC-filtered (described in
 //! `channels.json`, exported as ISO-MME), line plots and the
 //! kinematics filmstrip as PNG, the injury summary as CSV and terminal
 //! table, and the report page `report.html` with its animated view — all
@@ -9,6 +9,7 @@ mod atomic;
 mod canvas;
 pub mod channel_info;
 mod channels_csv;
+mod channels_filtered;
 mod error;
 mod gltf;
 mod heatmap;
@@ -26,6 +27,7 @@ pub use animation::animation_json;
 pub use atomic::write_atomically;
 pub use channel_info::ChannelList;
 pub use channels_csv::write_channels;
+pub use channels_filtered::{filter_channels, FilterError};
 pub use error::ReportError;
 pub use gltf::write_glb;
 pub use heatmap::{write_heatmap_png, HeatMap};

@@ -1,5 +1,6 @@
-//! Sensors, evaluated after the dynamics of a step: accelerometers, load
-//! cells, displacement gauges, position markers and belt forces. Dummy channels are given
+//! Sensors, evaluated after the dynamics of a step: accelerometers, angular
+//! rate sensors, load cells, displacement gauges, position markers, joint
+//! coordinates, contact and belt forces, and the vehicle's motion. Dummy channels are given
 //! in the part's SAE J211 axes (x forward, y right, z down), i.e. the body
 //! frame's (x, −y, −z), since body frames here are x forward, y left, z up.
 
@@ -7,6 +8,7 @@ use crate::dynamics::joint::quat;
 use crate::dynamics::model::BodyId;
 use crate::dynamics::spatial::{bottom, point_acceleration, top};
 use crate::dynamics::{Data, JointType, Model, State};
+use crate::motion::{KinematicBody, Pulse};
 use crate::restraint::BeltState;
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -28,9 +30,14 @@ pub struct Marker {
 /// What a sensor measures.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SensorKind {
+    /// Acceleration of a point of a body, and its resultant.
     Accelerometer {
         body: BodyId,
         point: Point3<f64>,
+    },
+    /// Angular velocity and angular acceleration of a body, and their resultants.
+    AngularRate {
+        body: BodyId,
     },
     /// Load cell at the (fixed) joint of body `joint`; moments about `point` (child frame).
     LoadCell {
@@ -46,9 +53,11 @@ pub enum SensorKind {
     Position {
         marker: Marker,
     },
-    /// Coordinates of the joint of body `joint` (rotation vector for spherical).
+    /// Coordinates of the joint of body `joint` (rotation vector for
+    /// spherical), named `coordinates` (empty: `q0`, `q1`, …).
     JointAngle {
         joint: BodyId,
+        coordinates: Vec<String>,
     },
     /// Sum of the side-A forces of these contact pairs.
     ContactForce {
@@ -60,6 +69,20 @@ pub enum SensorKind {
         belt: usize,
         segments: usize,
     },
+    /// The vehicle's acceleration and velocity.
+    Vehicle(VehicleMotion),
+}
+
+/// Where the vehicle's motion comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VehicleMotion {
+    /// A kinematic body (the vehicle of a pedestrian case): its velocity
+    /// profile and that profile's derivative, in the body's axes.
+    Kinematic(KinematicBody),
+    /// The crash pulse of a vehicle-frame case and the velocity change it
+    /// has made since t = 0 (none: a case without a pulse, the vehicle does
+    /// not accelerate).
+    Pulse(Option<Pulse>),
 }
 
 /// What sensors read from: the step's kinematics and forces.
@@ -88,6 +111,12 @@ fn sae(v: Vector3<f64>) -> [f64; 3] {
     [v.x, -v.y, -v.z]
 }
 
+/// The three components of `v` in J211 axes and their resultant.
+fn sae_with_resultant(v: Vector3<f64>) -> [f64; 4] {
+    let [x, y, z] = sae(v);
+    [x, y, z, v.norm()]
+}
+
 impl Marker {
     /// World position.
     pub fn world(&self, data: &Data) -> Point3<f64> {
@@ -109,7 +138,12 @@ impl Sensor {
                 .collect::<Vec<_>>()
         };
         match self.kind {
-            SensorKind::Accelerometer { .. } => named(&["ax", "ay", "az"], "m/s2"),
+            SensorKind::Accelerometer { .. } => named(&["ax", "ay", "az", "ar"], "m/s2"),
+            SensorKind::AngularRate { .. } => {
+                let mut c = named(&["avx", "avy", "avz", "avr"], "rad/s");
+                c.extend(named(&["aax", "aay", "aaz", "aar"], "rad/s2"));
+                c
+            }
             SensorKind::LoadCell { .. } => {
                 let mut c = named(&["fx", "fy", "fz"], "N");
                 c.extend(named(&["mx", "my", "mz"], "N.m"));
@@ -130,12 +164,24 @@ impl Sensor {
                 c.push(format!("{n}_payout (m)"));
                 c
             }
+            SensorKind::Vehicle(ref motion) => {
+                let mut c = named(&["ax", "ay", "az"], "m/s2");
+                c.extend(match motion {
+                    VehicleMotion::Kinematic(_) => named(&["vx", "vy", "vz"], "m/s"),
+                    VehicleMotion::Pulse(_) => named(&["dvx", "dvy", "dvz"], "m/s"),
+                });
+                c
+            }
         }
     }
 
     /// Column names with units, e.g. `head_ax (m/s2)`.
     pub fn columns(&self, model: &Model) -> Vec<String> {
-        let SensorKind::JointAngle { joint } = self.kind else {
+        let SensorKind::JointAngle {
+            joint,
+            ref coordinates,
+        } = self.kind
+        else {
             return self.unit_columns();
         };
         let kind = model.joints[joint].kind;
@@ -150,7 +196,10 @@ impl Sensor {
             k => k.nv(),
         };
         (0..n)
-            .map(|k| format!("{}_q{k} ({unit})", self.name))
+            .map(|k| match coordinates.get(k) {
+                Some(c) => format!("{}_{c} ({unit})", self.name),
+                None => format!("{}_q{k} ({unit})", self.name),
+            })
             .collect()
     }
 
@@ -165,7 +214,15 @@ impl Sensor {
                 // gravity back gives the kinematic acceleration in the
                 // inertial frame, also in vehicle-frame cases.
                 let a = point_acceleration(&data.vel[*body], &data.acc[*body], &p) + gravity;
-                out.extend(sae(pose.rotation.inverse() * a));
+                out.extend(sae_with_resultant(pose.rotation.inverse() * a));
+            }
+            SensorKind::AngularRate { body } => {
+                // World-axis spatial vectors: the angular parts are ω and
+                // ω̇; in body axes ω̇ stays R⁻¹ω̇ (ω × ω = 0). The field of
+                // a vehicle-frame case translates only, so no angular part.
+                let inv = data.pose[*body].rotation.inverse();
+                out.extend(sae_with_resultant(inv * top(&data.vel[*body])));
+                out.extend(sae_with_resultant(inv * top(&data.acc[*body])));
             }
             SensorKind::LoadCell { joint, on, point } => {
                 let pose = &data.pose[*joint];
@@ -189,7 +246,7 @@ impl Sensor {
                 let p = marker.world(data);
                 out.extend([p.x, p.y, p.z]);
             }
-            SensorKind::JointAngle { joint } => {
+            SensorKind::JointAngle { joint, .. } => {
                 let j = &r.model.joints[*joint];
                 let q = &r.state.q[j.q_start..j.q_start + j.kind.nq()];
                 match j.kind {
@@ -206,6 +263,21 @@ impl Sensor {
                 let b = &r.belts[*belt];
                 out.extend((0..*segments).map(|k| b.tension(k)));
                 out.push(b.payout());
+            }
+            SensorKind::Vehicle(VehicleMotion::Kinematic(k)) => {
+                let inv = k.start.rotation.inverse();
+                out.extend(sae(inv * k.acceleration(r.state.t)));
+                out.extend(sae(inv * k.velocity(r.state.t)));
+            }
+            SensorKind::Vehicle(VehicleMotion::Pulse(p)) => {
+                let t = r.state.t;
+                let (a, dv) = p
+                    .as_ref()
+                    .map_or((Vector3::zeros(), Vector3::zeros()), |p| {
+                        (p.acceleration(t), p.velocity_change(t))
+                    });
+                out.extend(sae(a));
+                out.extend(sae(dv));
             }
         }
     }

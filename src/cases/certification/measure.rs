@@ -231,14 +231,14 @@ pub fn neck(
         c.pulse_5g[0],
         c.pulse_5g[1],
     ));
-    let (lower, oc) = (ch.raw("neck_lower_angle_q0")?, ch.raw("neck_oc_angle_q0")?);
+    let (lower, oc) = (ch.raw("neck_lower_flexion")?, ch.raw("neck_upper_flexion")?);
     let rot: Vec<f64> = lower
         .iter()
         .zip(&oc)
         .map(|(a, b)| c.sign * (a + b).to_degrees())
         .collect();
     let moment: Vec<f64> = ch
-        .filtered("upper_neck_my", Cfc::C600)?
+        .filtered("neck_upper_my", Cfc::C600)?
         .iter()
         .map(|m| c.sign * m)
         .collect();
@@ -397,7 +397,7 @@ pub fn knee(ch: &Table, model: &CaseFile) -> Result<Outcome, CertError> {
         .iter()
         .map(|a| m * a)
         .collect();
-    let femur = ch.filtered("femur_l_fz", Cfc::C600)?;
+    let femur = ch.filtered("femur_left_fz", Cfc::C600)?;
     let (_, fp) = peak(&force);
     let t = ch.time_ms();
     Ok(Outcome {
@@ -441,7 +441,7 @@ fn first_reach(x: &[f64], y: &[f64], level: f64) -> f64 {
 /// 203.4 N·m reached at 40–50°.
 pub fn hip_flexion(ch: &Table) -> Result<Outcome, CertError> {
     let q: Vec<Vec<f64>> = (0..3)
-        .map(|k| ch.raw(&format!("hip_l_angle_q{k}")))
+        .map(|k| ch.raw(&format!("hip_left_q{k}")))
         .collect::<Result<_, _>>()?;
     let angle: Vec<f64> = (0..q[0].len())
         .map(|k| {

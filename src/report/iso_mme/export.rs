@@ -4,8 +4,8 @@
 
 use super::dummies::filter_class;
 use super::write::{write_test, MmeChannel};
-use crate::report::channel_info::ChannelList;
-use crate::signal::{Cfc, CfcFilter, ChannelTable, IsoCode, Signal, SignalError};
+use crate::report::channel_info::{cfc_of, ChannelList};
+use crate::signal::{CfcFilter, ChannelTable, IsoCode, Signal, SignalError};
 use std::path::{Path, PathBuf};
 
 /// Why a report folder could not be exported.
@@ -42,6 +42,8 @@ fn iso_unit(unit: &str) -> Option<&'static str> {
         "N" => Some("N"),
         "N.m" => Some("Nm"),
         "m" => Some("m"),
+        "rad/s" => Some("rad/s"),
+        "rad/s2" => Some("rad/(s*s)"),
         _ => None,
     }
 }
@@ -82,10 +84,11 @@ pub fn export_report(report: &Path, dir: &Path) -> Result<usize, IsoMmeError> {
             .map(|v| v * iso.scale)
             .collect();
         let raw = Signal::new(t0, dt, values);
-        if let Some(class) = iso.cfc {
-            let cfc = [Cfc::C1000, Cfc::C600, Cfc::C180, Cfc::C60]
-                .into_iter()
-                .find(|k| k.hz() == f64::from(class))
+        // A resultant goes out raw; its filtered copy is recombined from
+        // the filtered components below.
+        let class = c.cfc.filter(|_| c.resultant_of.is_none());
+        if let Some(class) = class {
+            let cfc = cfc_of(class)
                 .ok_or_else(|| fail(&c.name, format!("CFC {class} is not an SAE J211-1 class")))?;
             let filtered = CfcFilter::new(cfc)
                 .apply(&raw)
@@ -135,20 +138,22 @@ fn channel(
     }
 }
 
-/// The resultant of every filtered acceleration whose X, Y and Z are all
-/// there (SAE J211-1: components filtered first, then combined).
+/// The resultant of every filtered acceleration, angular velocity and
+/// angular acceleration whose X, Y and Z are all there (SAE J211-1:
+/// components filtered first, then combined).
 fn resultants(channels: &[MmeChannel]) -> Vec<MmeChannel> {
     let mut out = Vec::new();
-    for x in channels
-        .iter()
-        .filter(|c| c.code.dimension() == "AC" && c.code.direction() == 'X' && c.cfc.is_some())
-    {
+    for x in channels.iter().filter(|c| {
+        ["AC", "AV", "AA"].contains(&c.code.dimension())
+            && c.code.direction() == 'X'
+            && c.cfc.is_some()
+    }) {
         let find = |d: char| channels.iter().find(|c| c.code == x.code.with_direction(d));
         if let (Some(y), Some(z)) = (find('Y'), find('Z')) {
             if let Ok(r) =
                 Signal::resultant(&[x.signal.clone(), y.signal.clone(), z.signal.clone()])
             {
-                let name = x.name.replace("_ax ", "_a resultant ");
+                let name = x.name.replacen("x ", "r ", 1);
                 out.push(channel(x.code.with_direction('R'), &name, x.unit, x.cfc, r));
             }
         }
