@@ -78,20 +78,25 @@ fn the_export_reads_back_bit_for_bit() {
         );
         let want_unit = match c.unit.as_str() {
             "m/s2" => "m/(s*s)",
+            "rad/s2" => "rad/(s*s)",
             "N.m" => "Nm",
             u => u,
         };
         assert_eq!(unit.as_deref(), Some(want_unit), "{}", c.name);
         expected += 1;
-        let Some(class) = iso.cfc else { continue };
-        let cfc = [Cfc::C1000, Cfc::C600, Cfc::C180]
+        // A raw resultant's filtered copy is recombined (below).
+        let Some(class) = c.cfc.filter(|_| c.resultant_of.is_none()) else {
+            continue;
+        };
+        let cfc = [Cfc::C1000, Cfc::C600, Cfc::C180, Cfc::C60]
             .into_iter()
             .find(|k| k.hz() == f64::from(class))
             .unwrap();
         let letter = match cfc {
             Cfc::C1000 => 'A',
             Cfc::C600 => 'B',
-            _ => 'C',
+            Cfc::C180 => 'C',
+            Cfc::C60 => 'D',
         };
         let filtered = CfcFilter::new(cfc)
             .apply(&Signal::new(0.0, 1e-4, raw))
@@ -107,17 +112,27 @@ fn the_export_reads_back_bit_for_bit() {
         );
         expected += 1;
     }
-    // The head's resultant: the filtered components combined.
-    let head: Vec<Signal> = ['X', 'Y', 'Z']
-        .map(|d| test.channel(&format!("D0HEAD0000VHAC{d}A")).unwrap().0)
-        .into();
-    let (r, _) = test.channel("D0HEAD0000VHACRA").unwrap();
-    assert_eq!(
-        bits(&r.values),
-        bits(&Signal::resultant(&head).unwrap().values)
-    );
-    // 90 raw and filtered channels and two resultants (head, upper tibia).
-    assert_eq!(test.codes().count(), expected + 2);
+    // The head's resultants: the filtered components combined (head
+    // acceleration CFC 1000, angular velocity and acceleration CFC 60).
+    for (dimension, class) in [("AC", 'A'), ("AV", 'D'), ("AA", 'D')] {
+        let head: Vec<Signal> = ['X', 'Y', 'Z']
+            .map(|d| {
+                let code = format!("D0HEAD0000VH{dimension}{d}{class}");
+                test.channel(&code).unwrap().0
+            })
+            .into();
+        let (r, _) = test
+            .channel(&format!("D0HEAD0000VH{dimension}R{class}"))
+            .unwrap();
+        assert_eq!(
+            bits(&r.values),
+            bits(&Signal::resultant(&head).unwrap().values),
+            "{dimension}"
+        );
+    }
+    // The raw and filtered channels and four filtered resultants (head
+    // acceleration, angular velocity and acceleration; upper tibia).
+    assert_eq!(test.codes().count(), expected + 4);
     // The .mme file opens the same test.
     let by_file = IsoMmeTest::open(&mme.join("report.mme")).unwrap();
     assert_eq!(
@@ -186,15 +201,30 @@ fn channels_json_describes_every_column() {
     );
     let iso = femur.iso.as_ref().unwrap();
     assert_eq!(
-        (iso.code.as_str(), iso.cfc),
+        (iso.code.as_str(), femur.cfc),
         ("D0FEMRLE00VHFOZ0", Some(600))
     );
+    // The head's angular velocity, in J211 axes, CFC 60 (BrIC's class).
+    let w = get("head_avy");
+    assert_eq!(
+        (
+            w.iso.as_ref().unwrap().code.as_str(),
+            w.cfc,
+            w.unit.as_str()
+        ),
+        ("D0HEAD0000VHAVY0", Some(60), "rad/s")
+    );
+    assert!(w.frame.starts_with("SAE J211 body 'head'"), "{}", w.frame);
+    // The files the folder holds, each described.
+    let files: Vec<&str> = list.files.iter().map(|f| f.file.as_str()).collect();
+    assert_eq!(files, ["channels.csv", "channels_filtered.csv"]);
     // Positions are in the case frame (z up) and go to ISO-MME in J211 axes.
     let z = get("head_cg_z");
     assert!(z.frame.starts_with("case frame"), "{}", z.frame);
     assert_eq!(z.iso.as_ref().unwrap().scale, -1.0);
-    // Knee q0/q1 name their axes; joint coordinates have no ISO code.
-    let q1 = get("knee_left_q1");
+    // Knee coordinates are named and name their axes; joint coordinates
+    // have no ISO code.
+    let q1 = get("knee_left_bending");
     assert_eq!(q1.frame, "joint 'knee_left'");
     assert!(
         q1.sign
@@ -222,23 +252,25 @@ fn hybrid_iii_codes_follow_iso_ts_13499() {
     assert_eq!(list.dummy.as_deref(), Some("Hybrid III 50th male"));
     let iso = |l: &ChannelList, n: &str| {
         let c = l.channels.iter().find(|c| c.name == n).unwrap();
-        c.iso.as_ref().map(|i| (i.code.clone(), i.cfc))
+        c.iso.as_ref().map(|i| (i.code.clone(), c.cfc))
     };
     // ISO/TS 13499 codes with their SAE J211-1 classes.
     for (name, code, cfc) in [
         ("head_ax", "10HEAD0000H3ACX0", Some(1000)),
-        ("upper_neck_fz", "10NECKUP00H3FOZ0", Some(1000)),
-        ("upper_neck_my", "10NECKUP00H3MOY0", Some(600)),
+        ("neck_upper_fz", "10NECKUP00H3FOZ0", Some(1000)),
+        ("neck_upper_my", "10NECKUP00H3MOY0", Some(600)),
+        ("head_aaz", "10HEAD0000H3AAZ0", Some(60)),
         ("chest_az", "10CHST0000H3ACZ0", Some(180)),
         ("chest_deflection", "10CHST0000H3DSX0", Some(180)),
         ("pelvis_ax", "10PELV0000H3ACX0", Some(1000)),
-        ("femur_r_fz", "10FEMRRI00H3FOZ0", Some(600)),
-        ("tibia_lower_l_mx", "10TIBILELOH3MOX0", Some(600)),
+        ("femur_right_fz", "10FEMRRI00H3FOZ0", Some(600)),
+        ("tibia_lower_left_mx", "10TIBILELOH3MOX0", Some(600)),
         ("h_point_x", "10HPNT0000H3DSX0", None),
     ] {
         assert_eq!(iso(&list, name), Some((code.to_string(), cfc)), "{name}");
     }
-    assert_eq!(iso(&list, "neck_oc_angle_q0"), None);
+    assert_eq!(iso(&list, "neck_upper_flexion"), None);
+    assert_eq!(iso(&list, "vehicle_ax"), None);
     // Front left, head x at CFC 1000: the code of the NHTSA-style test of
     // tests/data/criteria/iso_mme_corolla.
     list.place('1', '1');
