@@ -70,7 +70,7 @@ fn free_spin_reads_its_rate_in_j211_axes() {
 /// ≈ 1e-4 per unit of amplitude, with margin).
 #[test]
 fn torsional_pendulum_matches_the_closed_form() {
-    let (k, inertia, theta0) = (3.9478, 0.01, 0.2);
+    let (k, inertia, theta0): (f64, f64, f64) = (3.9478, 0.01, 0.2);
     let (c, _) = run_described(&format!(
         "[simulation]\nend_time = 0.5\ntime_step = 1e-5\ngravity = [0.0, 0.0, 0.0]\n{BODY}\
          [[joint]]\nname = \"pin\"\nkind = \"revolute\"\nparent = \"world\"\nchild = \"b\"\naxis = [0.0, 0.0, 1.0]\ninitial = [{theta0}]\n\
