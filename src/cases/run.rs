@@ -71,22 +71,32 @@ fn belt_segments(system: &assemble::System) -> Vec<(String, String)> {
 }
 
 /// Writes `channels` to `out/channels.csv`, each at its CFC class to
-/// `out/channels_filtered.csv` (when there are two samples to filter), and
-/// their description `info` to `out/channels.json`.
+/// `out/channels_filtered.csv` (when there are two samples to filter; on a
+/// thread of its own, the formatting being the slow part), and their
+/// description `info` to `out/channels.json`.
 pub fn write_channels(out: &Path, channels: &Channels, info: &ChannelList) -> Result<(), String> {
-    let csv = out.join(RAW_FILE);
-    report::write_channels(&csv, channels)
-        .map_err(|e| format!("{}: cannot write: {e}", csv.display()))?;
-    if channels.rows.len() >= 2 {
+    let filtered = || -> Result<(), String> {
+        if channels.rows.len() < 2 {
+            return Ok(());
+        }
         let path = out.join(FILTERED_FILE);
         let filtered = report::filter_channels(channels, info)
             .map_err(|e| format!("{}: {e}", path.display()))?;
         report::write_channels(&path, &filtered)
-            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
-    }
-    let json = out.join("channels.json");
-    info.write(&json)
-        .map_err(|e| format!("{}: cannot write: {e}", json.display()))
+            .map_err(|e| format!("{}: cannot write: {e}", path.display()))
+    };
+    std::thread::scope(|s| {
+        let filtered = s.spawn(filtered);
+        let csv = out.join(RAW_FILE);
+        report::write_channels(&csv, channels)
+            .map_err(|e| format!("{}: cannot write: {e}", csv.display()))?;
+        let json = out.join("channels.json");
+        info.write(&json)
+            .map_err(|e| format!("{}: cannot write: {e}", json.display()))?;
+        filtered
+            .join()
+            .unwrap_or_else(|_| Err(format!("{}: the filtering thread panicked", out.display())))
+    })
 }
 
 /// Runs `system`, recording snapshots; `case` names the case file in
