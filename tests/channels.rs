@@ -304,3 +304,28 @@ fn naming_mistakes_are_clear_errors() {
     );
     assert!(!e.contains('\n'), "{e}");
 }
+
+/// An output rate too low for a channel's class (1 kHz for CFC 1000: the
+/// filter needs more than 2·2.0775·1000 samples a second) leaves the column
+/// unfiltered in channels_filtered.csv, and channels.json says why.
+#[test]
+fn a_class_the_output_rate_cannot_carry_is_not_applied() {
+    let (c, list) = run_described(&format!(
+        "[simulation]\nend_time = 0.01\noutput_rate = 1000\ngravity = [0.0, 0.0, -9.81]\n{BODY}\
+         [[joint]]\nname = \"f\"\nkind = \"free\"\nparent = \"world\"\nchild = \"b\"\n\
+         [[sensor]]\nname = \"head\"\nkind = \"accelerometer\"\nbody = \"b\"\n\
+         [[sensor]]\nname = \"head\"\nkind = \"angular_rate\"\nbody = \"b\"\n"
+    ));
+    let get = |n: &str| list.channels.iter().find(|c| c.name == n).unwrap();
+    let ax = get("head_ax");
+    assert_eq!(ax.cfc, None);
+    assert!(
+        ax.filtered
+            .contains("1000 Hz, is too low for its class, CFC 1000"),
+        "{}",
+        ax.filtered
+    );
+    assert_eq!(get("head_avx").cfc, Some(60));
+    let filtered = filter_channels(&c, &list).unwrap();
+    assert_eq!(col(&filtered, "head_ax (m/s2)"), col(&c, "head_ax (m/s2)"));
+}

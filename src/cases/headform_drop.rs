@@ -42,7 +42,7 @@ pub fn simulate_drop(headform: &Path, radius: f64, dir: &Path) -> Result<f64, St
     let channels = super::run::simulate_case(&drop_case(&headform, radius), dir)?;
     let t = Table(&channels);
     let g = |axis: &str| -> Result<Signal, String> {
-        Ok(t.filtered(&format!("headform_{axis}"), Cfc::C1000)?
+        Ok(t.filtered(&format!("head_{axis}"), Cfc::C1000)?
             .map(|a| a / G))
     };
     let a = Signal::resultant(&[g("ax")?, g("ay")?, g("az")?]).map_err(|e| e.to_string())?;

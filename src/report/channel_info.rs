@@ -7,7 +7,7 @@ use crate::assemble::System;
 use crate::dynamics::JointType;
 use crate::sensors::{LoadSide, Marker, Sensor, SensorKind, VehicleMotion};
 use crate::signal::units::split_header;
-use crate::signal::Cfc;
+use crate::signal::{Cfc, CfcFilter};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -83,6 +83,10 @@ impl ChannelList {
     pub fn of(system: &System, names: &[String]) -> Self {
         let sensor_names: Vec<&str> = system.sensors.iter().map(|s| s.name.as_str()).collect();
         let dummy = Dummy::recognise(&sensor_names);
+        let dt = system.run.time_step * system.run.output_every as f64;
+        // A class the output rate cannot carry (sampling below 2·k·CFC) is
+        // not applied: the column is copied, and says why.
+        let too_slow = |c: &Cfc| CfcFilter::new(*c).coefficients(dt).is_err();
         let mut columns = names.iter().map(|n| split_header(n));
         let mut channels = Vec::new();
         if let Some((name, unit)) = columns.next() {
@@ -96,8 +100,17 @@ impl ChannelList {
             for (k, &(name, unit)) in taken.iter().enumerate() {
                 let (frame, sign) = meaning(system, &s.kind, k);
                 let mut c = info(name, unit, &frame, &sign);
+                let mut note = "SAE J211-1 gives this channel no class".to_string();
                 if let Some((dimension, axis)) = dimension(&s.kind, k) {
-                    c.cfc = class(s, dimension).map(|c| c.hz() as u32);
+                    let cfc = class(s, dimension);
+                    if let Some(slow) = cfc.filter(too_slow) {
+                        let rate = 1.0 / dt;
+                        note = format!(
+                            "the output rate, {rate} Hz, is too low for its class, CFC {}",
+                            slow.hz()
+                        );
+                    }
+                    c.cfc = cfc.filter(|c| !too_slow(c)).map(|c| c.hz() as u32);
                     if axis == 'R' {
                         c.resultant_of = Some([3, 2, 1].map(|d| taken[k - d].0.to_string()));
                     }
@@ -107,9 +120,7 @@ impl ChannelList {
                     (Some(_), Some(hz)) => format!("resultant of the CFC {hz} components"),
                     (Some(_), None) => "resultant of the unfiltered components".into(),
                     (None, Some(hz)) => format!("CFC {hz} (SAE J211-1 Annex A, phaseless 4-pole)"),
-                    (None, None) => {
-                        "copied unfiltered: SAE J211-1 gives this channel no class".into()
-                    }
+                    (None, None) => format!("copied unfiltered: {note}"),
                 };
                 channels.push(c);
             }

@@ -111,6 +111,11 @@ fn sae(v: Vector3<f64>) -> [f64; 3] {
     [v.x, -v.y, -v.z]
 }
 
+/// J211 axes from case-frame (or vehicle-body) axes, −0 written as 0.
+fn sae_positive_zero(v: Vector3<f64>) -> [f64; 3] {
+    sae(v).map(|c| c + 0.0)
+}
+
 /// The three components of `v` in J211 axes and their resultant.
 fn sae_with_resultant(v: Vector3<f64>) -> [f64; 4] {
     let [x, y, z] = sae(v);
@@ -266,8 +271,8 @@ impl Sensor {
             }
             SensorKind::Vehicle(VehicleMotion::Kinematic(k)) => {
                 let inv = k.start.rotation.inverse();
-                out.extend(sae(inv * k.acceleration(r.state.t)));
-                out.extend(sae(inv * k.velocity(r.state.t)));
+                out.extend(sae_positive_zero(inv * k.acceleration(r.state.t)));
+                out.extend(sae_positive_zero(inv * k.velocity(r.state.t)));
             }
             SensorKind::Vehicle(VehicleMotion::Pulse(p)) => {
                 let t = r.state.t;
@@ -276,8 +281,8 @@ impl Sensor {
                     .map_or((Vector3::zeros(), Vector3::zeros()), |p| {
                         (p.acceleration(t), p.velocity_change(t))
                     });
-                out.extend(sae(a));
-                out.extend(sae(dv));
+                out.extend(sae_positive_zero(a));
+                out.extend(sae_positive_zero(dv));
             }
         }
     }
