@@ -77,6 +77,6 @@ pub fn filter_channels(channels: &Channels, list: &ChannelList) -> Result<Channe
         rows: (0..rows.len())
             .map(|i| out.iter().map(|c| c[i]).collect())
             .collect(),
-        settled: channels.settled.clone(),
+        settled: channels.settled,
     })
 }
