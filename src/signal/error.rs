@@ -136,6 +136,68 @@ pub enum SignalError {
         /// Samples needed.
         needed: usize,
     },
+    /// A channel of an ISO-MME test cannot be read or disagrees with its header.
+    #[error("{path}: channel {code}: {message}")]
+    ChannelFile {
+        /// The channel's file.
+        path: String,
+        /// Its ISO code.
+        code: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A channel code or pattern is malformed.
+    #[error("{path}: {source}")]
+    Code {
+        /// File or folder the code was meant for.
+        path: String,
+        /// What is wrong with it.
+        source: super::IsoCodeError,
+    },
+    /// No channel matches a code pattern.
+    #[error("{path}: no channel matches '{pattern}' (channels: {available})")]
+    NoMatch {
+        /// Folder.
+        path: String,
+        /// The pattern.
+        pattern: String,
+        /// Comma-separated codes of the test.
+        available: String,
+    },
+    /// A pattern matches several channels where one is needed.
+    #[error("{path}: '{pattern}' matches {count} channels where one is needed: {matches}")]
+    Ambiguous {
+        /// Folder.
+        path: String,
+        /// The pattern.
+        pattern: String,
+        /// How many distinct channels matched.
+        count: usize,
+        /// Their codes.
+        matches: String,
+    },
+    /// A channel's filter class is neither raw nor a CFC class.
+    #[error("{path}: channel {code}: filter class '{class}' is neither raw (0, P) nor a CFC class (A-D)")]
+    FilterClass {
+        /// Folder.
+        path: String,
+        /// The channel.
+        code: String,
+        /// Its filter-class letter.
+        class: char,
+    },
+    /// A unit given for a channel contradicts the unit its header states.
+    #[error("{path}: channel '{column}': the unit given, '{given}', contradicts the header's unit '{header}'")]
+    UnitConflict {
+        /// File or folder.
+        path: String,
+        /// Channel or column.
+        column: String,
+        /// Unit given by the caller.
+        given: String,
+        /// Unit in the header.
+        header: String,
+    },
     /// A resultant of zero components was asked for.
     #[error("a resultant needs at least one component")]
     NoComponents,

@@ -119,3 +119,73 @@ impl fmt::Display for IsoCode {
         f.write_str(self.as_str())
     }
 }
+
+/// A channel-code pattern: 16 characters, each a letter, a digit or `?`
+/// (any one character), e.g. `11HEAD0000??AC?A`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct IsoPattern([u8; 16]);
+
+impl IsoPattern {
+    /// Parses `text` (case-insensitive; surrounding blanks ignored). A
+    /// pattern without `?` must also be a valid code ([`IsoCode::parse`]).
+    pub fn parse(text: &str) -> Result<Self, IsoCodeError> {
+        let t = text.trim();
+        let ok = |b: u8| b.is_ascii_alphanumeric() || b == b'?';
+        if t.len() != 16 || !t.bytes().all(ok) {
+            return Err(IsoCodeError {
+                code: t.to_string(),
+                reason: format!(
+                    "a code or pattern needs 16 letters, digits or '?', has {} characters",
+                    t.chars().count()
+                ),
+            });
+        }
+        if !t.contains('?') {
+            IsoCode::parse(t)?;
+        }
+        let mut bytes = [0u8; 16];
+        bytes.copy_from_slice(t.to_ascii_uppercase().as_bytes());
+        Ok(IsoPattern(bytes))
+    }
+
+    /// True when `code` has this pattern's character wherever it has no `?`.
+    pub fn matches(&self, code: &IsoCode) -> bool {
+        self.0.iter().zip(code.0).all(|(&p, c)| p == b'?' || p == c)
+    }
+}
+
+impl fmt::Display for IsoPattern {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // Only ASCII letters, digits and '?' are ever stored.
+        f.write_str(std::str::from_utf8(&self.0).unwrap_or_default())
+    }
+}
+
+/// What the filter-class letter of a code says about a channel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FilterState {
+    /// `0` unfiltered, or `P` prefiltered above CFC 1000 (anti-aliasing
+    /// only): the criterion's CFC is still to be applied.
+    Raw,
+    /// `A`–`D`: already filtered at CFC 1000, 600, 180 or 60.
+    Filtered(crate::signal::Cfc),
+    /// Any other class (FIR, combined, special, video, constant): not a
+    /// class a criterion can start from.
+    Other,
+}
+
+impl IsoCode {
+    /// The state its filter-class letter declares (ISO/TS 13499: `A` CFC
+    /// 1000, `B` 600, `C` 180, `D` 60, `0` none, `P` prefiltered).
+    pub fn filter_state(&self) -> FilterState {
+        use crate::signal::Cfc;
+        match self.filter_class() {
+            '0' | 'P' => FilterState::Raw,
+            'A' => FilterState::Filtered(Cfc::C1000),
+            'B' => FilterState::Filtered(Cfc::C600),
+            'C' => FilterState::Filtered(Cfc::C180),
+            'D' => FilterState::Filtered(Cfc::C60),
+            _ => FilterState::Other,
+        }
+    }
+}

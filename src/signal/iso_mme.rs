@@ -11,7 +11,7 @@
 //! ([`IsoCode::parse`]), and so are each channel file's own code and sample
 //! count.
 
-use super::iso_code::IsoCode;
+use super::iso_code::{IsoCode, IsoPattern};
 use super::{Signal, SignalError};
 use std::path::{Path, PathBuf};
 
@@ -21,7 +21,7 @@ pub struct IsoMmeTest {
     dir: PathBuf,
     /// `(field, value)` pairs of the `.mme` test header, in file order.
     pub info: Vec<(String, String)>,
-    channels: Vec<(String, PathBuf)>,
+    channels: Vec<(IsoCode, PathBuf)>,
 }
 
 impl IsoMmeTest {
@@ -63,7 +63,7 @@ impl IsoMmeTest {
                     field: name.clone(),
                     message: e.to_string(),
                 })?;
-                Ok((code.to_string(), channel_dir.join(format!("{stem}.{i:03}"))))
+                Ok((code, channel_dir.join(format!("{stem}.{i:03}"))))
             })
             .collect::<Result<_, SignalError>>()?;
         Ok(Self {
@@ -83,19 +83,45 @@ impl IsoMmeTest {
         self.channels.iter().map(|(c, _)| c.as_str())
     }
 
+    /// The codes of the index that `pattern` matches, in index order; an
+    /// error when there are none.
+    pub fn select(&self, pattern: &IsoPattern) -> Result<Vec<IsoCode>, SignalError> {
+        let found: Vec<IsoCode> = self
+            .channels
+            .iter()
+            .map(|(c, _)| *c)
+            .filter(|c| pattern.matches(c))
+            .collect();
+        if found.is_empty() {
+            return Err(SignalError::NoMatch {
+                path: self.dir.display().to_string(),
+                pattern: pattern.to_string(),
+                available: self.codes().collect::<Vec<_>>().join(", "),
+            });
+        }
+        Ok(found)
+    }
+
     /// The channel with ISO code `code` and its unit (the `Unit` header field).
     pub fn channel(&self, code: &str) -> Result<(Signal, Option<String>), SignalError> {
         let path = self
             .channels
             .iter()
-            .find(|(c, _)| c.eq_ignore_ascii_case(code.trim()))
+            .find(|(c, _)| c.as_str().eq_ignore_ascii_case(code.trim()))
             .map(|(_, p)| p)
             .ok_or_else(|| SignalError::MissingColumn {
                 path: self.dir.display().to_string(),
                 name: code.to_string(),
                 available: self.codes().collect::<Vec<_>>().join(", "),
             })?;
-        let text = read_text(path)?;
+        let in_channel = |message: String| SignalError::ChannelFile {
+            path: path.display().to_string(),
+            code: code.trim().to_ascii_uppercase(),
+            message,
+        };
+        let text = std::fs::read(path)
+            .map(|b| String::from_utf8_lossy(&b).into_owned())
+            .map_err(|e| in_channel(format!("cannot read: {e}")))?;
         let (fields, data_start) = header_fields(&text);
         let number = |name: &str| -> Result<f64, SignalError> {
             let v = field(&fields, name, path)?;
@@ -106,12 +132,7 @@ impl IsoMmeTest {
         };
         let own = field(&fields, "Channel code", path)?;
         if !own.eq_ignore_ascii_case(code.trim()) {
-            let message = format!("'{own}' but the index names this file {code}");
-            return Err(SignalError::Header {
-                path: path.display().to_string(),
-                field: "Channel code".to_string(),
-                message,
-            });
+            return Err(in_channel(format!("the file's 'Channel code' is '{own}'")));
         }
         let t0 = number("Time of first sample")?;
         let dt = number("Sampling interval")?;
@@ -138,12 +159,11 @@ impl IsoMmeTest {
             .collect::<Result<Vec<f64>, _>>()?;
         if let Some(n) = fields.iter().find(|(k, _)| k == "Number of samples") {
             if n.1.parse::<usize>().ok() != Some(values.len()) {
-                let message = format!("'{}' but the file holds {} values", n.1, values.len());
-                return Err(SignalError::Header {
-                    path: path.display().to_string(),
-                    field: n.0.clone(),
-                    message,
-                });
+                return Err(in_channel(format!(
+                    "'Number of samples' is '{}' but the file holds {} values",
+                    n.1,
+                    values.len()
+                )));
             }
         }
         let unit = fields

@@ -17,10 +17,10 @@ pub mod units;
 pub use cfc::{Cfc, CfcFilter, DesignConstant};
 pub use channel_csv::ChannelTable;
 pub use error::SignalError;
-pub use iso_code::{IsoCode, IsoCodeError};
+pub use iso_code::{FilterState, IsoCode, IsoCodeError, IsoPattern};
 pub use iso_mme::IsoMmeTest;
 pub use resample::resample_linear;
-pub use source::ChannelSource;
+pub use source::{ChannelSource, Selected};
 pub use units::Quantity;
 
 /// A channel sampled on a uniform grid: sample `k` is at `t0 + k·dt` seconds.

@@ -1,6 +1,7 @@
 //! Channel names of the form `NAME (UNIT)` and unit conversion to the units
 //! the criteria use: acceleration in g (1 g = 9.80665 m/s², ISO 80000-3),
-//! force in N, moment in N·m.
+//! force in N, moment in N·m, length in m, angle in degrees, angular
+//! velocity in rad/s.
 
 use super::SignalError;
 
@@ -16,6 +17,12 @@ pub enum Quantity {
     Force,
     /// Converted to N·m.
     Moment,
+    /// Converted to m.
+    Length,
+    /// Converted to degrees.
+    Angle,
+    /// Converted to rad/s.
+    AngularVelocity,
 }
 
 impl Quantity {
@@ -24,6 +31,9 @@ impl Quantity {
             Quantity::Acceleration => "acceleration (g or m/s2)",
             Quantity::Force => "force (N or kN)",
             Quantity::Moment => "moment (Nm or kNm)",
+            Quantity::Length => "length (m or mm)",
+            Quantity::Angle => "angle (deg or rad)",
+            Quantity::AngularVelocity => "angular velocity (rad/s or deg/s)",
         }
     }
 }
@@ -57,6 +67,12 @@ pub fn scale(unit: &str, quantity: Quantity, path: &str, column: &str) -> Result
         (Quantity::Force, "kn") => Some(1000.0),
         (Quantity::Moment, "nm" | "n.m" | "n*m" | "n·m") => Some(1.0),
         (Quantity::Moment, "knm" | "kn.m" | "kn*m" | "kn·m") => Some(1000.0),
+        (Quantity::Length, "m") => Some(1.0),
+        (Quantity::Length, "mm") => Some(1e-3),
+        (Quantity::Angle, "deg" | "°" | "degree") => Some(1.0),
+        (Quantity::Angle, "rad") => Some(180.0 / std::f64::consts::PI),
+        (Quantity::AngularVelocity, "rad/s" | "1/s" | "s-1") => Some(1.0),
+        (Quantity::AngularVelocity, "deg/s" | "°/s") => Some(std::f64::consts::PI / 180.0),
         _ => None,
     };
     factor.ok_or_else(|| SignalError::Unit {
