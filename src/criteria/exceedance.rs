@@ -11,9 +11,10 @@
 use crate::signal::Signal;
 
 /// How separate intervals above a level are combined.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum DurationMode {
-    /// Sum of all intervals.
+    /// Sum of all intervals (the default, Euro NCAP AOP).
+    #[default]
     Cumulative,
     /// Longest single interval.
     Continuous,

@@ -7,6 +7,7 @@
 //! Sign convention SAE J211: femur/tibia axial force negative in compression,
 //! neck Fz positive in tension.
 
+pub mod bric;
 pub mod chest;
 pub mod clip3ms;
 pub mod exceedance;
@@ -19,6 +20,7 @@ pub mod protocol;
 pub mod rating;
 pub mod report;
 pub mod risk;
+pub mod rows;
 pub mod tibia;
 
 pub use clip3ms::{clip, Clip};

@@ -1,41 +1,87 @@
 //! All criteria of a set of named channels in one call — what the
 //! `injury-sim criteria` command prints and what report code can reuse.
 //!
-//! Each accelerometer component is filtered with its regulation CFC before the
-//! resultant is formed (SAE J211-1; 49 CFR 572.36):
-//! head CFC 1000, chest CFC 180 (49 CFR 572.36(i)), femur and tibia CFC 600.
+//! Each channel is filtered at the class its criterion asks for before
+//! anything is combined (SAE J211-1; 49 CFR 572.36): head acceleration CFC
+//! 1000; chest acceleration and deflection CFC 180 (49 CFR 572.36(i); VC:
+//! UN R94); upper-neck Fx, Fz, My CFC 600 for Nij (FMVSS 208 S6.6(a)(1))
+//! and neck forces CFC 1000 for the peak tension, compression and shear
+//! (FMVSS 208 S6.6(c) via 49 CFR 572); femur and tibia loads CFC 600;
+//! legform channels CFC 180; head angular velocity CFC 60 for BrIC. A
+//! channel that is already filtered ([`Filtering::Prefiltered`]) is never
+//! filtered again.
 
+use super::bric::{bric, Bric, TAKHOUNTS_2013};
+use super::chest::{
+    chest_deflection, viscous_criterion, HYBRID3_50M_VC_DEPTH, HYBRID3_50M_VC_SCALE,
+};
 use super::exceedance::DurationMode;
-use super::femur::{femur, FemurCriteria, FMVSS208_FEMUR_LIMIT};
+use super::femur::{femur, FemurCriteria};
 use super::hic::{HIC15_WINDOW, HIC36_WINDOW};
-use super::protocol::{Protocol, GTR9_HIC15, GTR9_HIC15_RELAXATION};
-use super::rating::{self, Band, PerformanceLimits, FEMUR_COMPRESSION};
+use super::legform::Legform;
+use super::neck::{neck_axial_peaks, nij, Nij, HYBRID3_50M as NIJ_50M, HYBRID3_CONDYLE_OFFSET};
 use super::tibia::{tibia_compression, tibia_index, HYBRID3_50M};
-use super::{clip, clip3ms::CLIP_DURATION, hic, risk, Clip, CriteriaError, Hic, PeakAt};
+use super::{clip, clip3ms::CLIP_DURATION, hic, Clip, CriteriaError, Hic, PeakAt};
 use crate::signal::{Cfc, CfcFilter, Signal};
-use serde_json::{json, Map, Value};
+
+/// How one channel of a group was, or is to be, filtered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Filtering {
+    /// Unfiltered: filtered at the criterion's class.
+    Raw,
+    /// Already filtered at this class: used as it is.
+    Prefiltered(Cfc),
+    /// Unfiltered, to be filtered at this class instead of the criterion's.
+    At(Cfc),
+}
 
 /// Channels of one body region and a label naming them in messages.
 #[derive(Debug, Clone)]
 pub struct ChannelGroup {
     /// e.g. "head (head_ax, head_ay, head_az)".
     pub label: String,
+    /// Which of several groups of a kind, e.g. "left", "upper left" (may be empty).
+    pub part: String,
     /// The channels, in the order the region expects.
     pub signals: Vec<Signal>,
+    /// The filtering of each channel; missing entries are [`Filtering::Raw`].
+    pub filtering: Vec<Filtering>,
 }
 
-/// What to evaluate. Accelerations in g, forces in N, moments in N·m.
-#[derive(Debug, Clone)]
+impl ChannelGroup {
+    /// A group of raw channels with no part name.
+    pub fn raw(label: impl Into<String>, signals: Vec<Signal>) -> Self {
+        Self {
+            label: label.into(),
+            part: String::new(),
+            signals,
+            filtering: Vec::new(),
+        }
+    }
+}
+
+/// What to evaluate. Accelerations in g, forces in N, moments in N·m,
+/// lengths in m, angles in degrees, angular velocities in rad/s; SAE J211
+/// signs.
+#[derive(Debug, Clone, Default)]
 pub struct CriteriaInput {
     /// Head CG acceleration components (1 to 3).
     pub head: Option<ChannelGroup>,
     /// Thoracic spine acceleration components (1 to 3).
     pub chest: Option<ChannelGroup>,
-    /// Femur axial force Fz (one channel, compression negative).
-    pub femur: Option<ChannelGroup>,
-    /// Tibia Mx, My, Fz of one load cell.
-    pub tibia: Option<ChannelGroup>,
-    /// Apply the regulation CFC to each channel (false: use as given).
+    /// Chest (sternum–spine) deflection, negative in compression (one channel).
+    pub chest_deflection: Option<ChannelGroup>,
+    /// Upper-neck Fx, Fz, My (Hybrid III 50th intercepts).
+    pub neck: Option<ChannelGroup>,
+    /// Femur axial force Fz, one group per femur (compression negative).
+    pub femur: Vec<ChannelGroup>,
+    /// Tibia Mx, My, Fz, one group per load cell.
+    pub tibia: Vec<ChannelGroup>,
+    /// Legform upper tibia acceleration, knee bending angle, knee shear displacement.
+    pub legform: Option<ChannelGroup>,
+    /// Head angular velocity about x, y, z.
+    pub bric: Option<ChannelGroup>,
+    /// Apply the regulation CFC to each raw channel (false: use all as given).
     pub filter: bool,
     /// How the femur corridor counts exceedance time.
     pub femur_mode: DurationMode,
@@ -67,6 +113,28 @@ pub struct ChestCriteria {
     pub clip3ms_cumulative: Clip,
 }
 
+/// Chest deflection results.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DeflectionCriteria {
+    /// Peak compression (mm, positive).
+    pub peak_mm: PeakAt,
+    /// Maximum viscous criterion (m/s), Hybrid III 50th SF and b.
+    pub vc: PeakAt,
+}
+
+/// Upper-neck results.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NeckCriteria {
+    /// Nij (CFC 600 channels).
+    pub nij: Nij,
+    /// Peak tension (N, positive; CFC 1000).
+    pub tension: PeakAt,
+    /// Peak compression (N, positive; CFC 1000).
+    pub compression: PeakAt,
+    /// Peak |Fx| shear (N; CFC 1000).
+    pub shear: PeakAt,
+}
+
 /// Tibia results.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TibiaCriteria {
@@ -76,91 +144,149 @@ pub struct TibiaCriteria {
     pub compression: PeakAt,
 }
 
-/// Everything computed; a region is `None` when its channels were not given.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Everything computed; a region is `None` (or empty) when its channels were not given.
+#[derive(Debug, Clone, PartialEq)]
 pub struct CriteriaReport {
     /// Head.
     pub head: Option<HeadCriteria>,
     /// Chest acceleration.
     pub chest: Option<ChestCriteria>,
-    /// Femur.
-    pub femur: Option<FemurCriteria>,
-    /// Tibia.
-    pub tibia: Option<TibiaCriteria>,
+    /// Chest deflection and VC.
+    pub deflection: Option<DeflectionCriteria>,
+    /// Upper neck.
+    pub neck: Option<NeckCriteria>,
+    /// Each femur, with its part name.
+    pub femur: Vec<(String, FemurCriteria)>,
+    /// Each tibia load cell, with its part name.
+    pub tibia: Vec<(String, TibiaCriteria)>,
+    /// Pedestrian legform (knee angle in deg, shear in mm).
+    pub legform: Option<Legform>,
+    /// Brain Injury Criterion.
+    pub bric: Option<Bric>,
 }
 
-/// One line of the human-readable table.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Row {
-    /// Criterion name.
-    pub criterion: &'static str,
-    /// Value.
-    pub value: f64,
-    /// Unit ("" for dimensionless).
-    pub unit: &'static str,
-    /// Limit and its source.
-    pub limit: Option<(f64, &'static str)>,
-    /// Rating text (Euro NCAP points, or met/exceeded).
-    pub rating: String,
-    /// Colour band.
-    pub band: Option<Band>,
+/// The channels of `g` filtered for a criterion of class `cfc`, after
+/// checking their count against `(min, max, what)`.
+fn prepare(
+    input: &CriteriaInput,
+    g: &ChannelGroup,
+    cfc: Cfc,
+    (min, max, expected): (usize, usize, &'static str),
+) -> Result<Vec<Signal>, CriteriaError> {
+    if !(min..=max).contains(&g.signals.len()) {
+        let got = g.signals.len();
+        let e = CriteriaError::ChannelCount { expected, got };
+        return Err(in_group(&g.label, e));
+    }
+    let filter = |(k, s): (usize, &Signal)| {
+        let how = g.filtering.get(k).copied().unwrap_or(Filtering::Raw);
+        match how {
+            _ if !input.filter => Ok(s.clone()),
+            Filtering::Prefiltered(c) => {
+                if c != cfc {
+                    log::warn!(
+                        "{}: channel {} is filtered at CFC {}, the criterion asks for CFC {}; used as filtered (give the raw channel to filter it at CFC {})",
+                        g.label, k + 1, c.hz(), cfc.hz(), cfc.hz()
+                    );
+                }
+                Ok(s.clone())
+            }
+            Filtering::Raw => CfcFilter::new(cfc).apply(s),
+            Filtering::At(c) => CfcFilter::new(c).apply(s),
+        }
+    };
+    let signals = g.signals.iter().enumerate().map(filter);
+    signals
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| in_group(&g.label, e.into()))
 }
 
 /// Computes the criteria of every region present in `input`.
 pub fn compute_report(input: &CriteriaInput) -> Result<CriteriaReport, CriteriaError> {
-    type Prepared = Result<Option<(String, Vec<Signal>)>, CriteriaError>;
-    let prepared =
-        |g: &Option<ChannelGroup>, cfc: Cfc, counts: (usize, usize, &'static str)| -> Prepared {
-            let Some(g) = g else { return Ok(None) };
-            let (min, max, expected) = counts;
-            if !(min..=max).contains(&g.signals.len()) {
-                let got = g.signals.len();
-                return Err(in_group(
-                    &g.label,
-                    CriteriaError::ChannelCount { expected, got },
-                ));
-            }
-            let signals = g
-                .signals
-                .iter()
-                .map(|s| {
-                    if input.filter {
-                        CfcFilter::new(cfc).apply(s)
-                    } else {
-                        Ok(s.clone())
-                    }
-                })
-                .collect::<Result<Vec<_>, _>>()
-                .map_err(|e| in_group(&g.label, e.into()))?;
-            Ok(Some((g.label.clone(), signals)))
-        };
     const COMPONENTS: (usize, usize, &str) = (1, 3, "1 to 3 components");
-    let head = prepared(&input.head, Cfc::C1000, COMPONENTS)?
-        .map(|(label, s)| head_criteria(&s).map_err(|e| in_group(&label, e)))
-        .transpose()?;
-    let chest = prepared(&input.chest, Cfc::C180, COMPONENTS)?
-        .map(|(label, s)| chest_criteria(&s).map_err(|e| in_group(&label, e)))
-        .transpose()?;
-    let femur = prepared(&input.femur, Cfc::C600, (1, 1, "1 (Fz)"))?
-        .map(|(label, s)| femur(&s[0], input.femur_mode).map_err(|e| in_group(&label, e)))
-        .transpose()?;
-    let tibia = prepared(&input.tibia, Cfc::C600, (3, 3, "3 (Mx, My, Fz)"))?
-        .map(|(label, s)| {
-            tibia_criteria(&s, input.tibia_compression_only).map_err(|e| in_group(&label, e))
+    const ONE: (usize, usize, &str) = (1, 1, "1");
+    let head = region(&input.head, |g| {
+        head_criteria(&prepare(input, g, Cfc::C1000, COMPONENTS)?)
+    })?;
+    let chest = region(&input.chest, |g| {
+        chest_criteria(&prepare(input, g, Cfc::C180, COMPONENTS)?)
+    })?;
+    let deflection = region(&input.chest_deflection, |g| {
+        let d = prepare(input, g, Cfc::C180, ONE)?.remove(0).map(|d| -d);
+        Ok(DeflectionCriteria {
+            peak_mm: chest_deflection(&d.map(|d| d * 1e3))?,
+            vc: viscous_criterion(&d, HYBRID3_50M_VC_SCALE, HYBRID3_50M_VC_DEPTH)?,
         })
-        .transpose()?;
+    })?;
+    let neck = region(&input.neck, |g| {
+        let s = prepare(input, g, Cfc::C600, (3, 3, "3 (Fx, Fz, My)"))?;
+        let f = prepare(input, g, Cfc::C1000, (3, 3, "3 (Fx, Fz, My)"))?;
+        let (tension, compression) = neck_axial_peaks(&f[1])?;
+        Ok(NeckCriteria {
+            nij: nij(&s[0], &s[1], &s[2], NIJ_50M, HYBRID3_CONDYLE_OFFSET)?,
+            tension,
+            compression,
+            shear: PeakAt::max_abs(&f[0])?,
+        })
+    })?;
+    let legform = region(&input.legform, |g| {
+        let s = prepare(input, g, Cfc::C180, (3, 3, "3 (acceleration, bending, shear)"))?;
+        Legform::evaluate(&s[0], &s[1], &s[2].map(|m| m * 1e3))
+    })?;
+    let bric_value = region(&input.bric, |g| {
+        let s = prepare(input, g, Cfc::C60, (3, 3, "3 (ωx, ωy, ωz)"))?;
+        bric(&[s[0].clone(), s[1].clone(), s[2].clone()], TAKHOUNTS_2013)
+    })?;
+    let femur = parts(&input.femur, |g| {
+        femur(&prepare(input, g, Cfc::C600, (1, 1, "1 (Fz)"))?[0], input.femur_mode)
+    })?;
+    let tibia = parts(&input.tibia, |g| {
+        let s = prepare(input, g, Cfc::C600, (3, 3, "3 (Mx, My, Fz)"))?;
+        tibia_criteria(&s, input.tibia_compression_only)
+    })?;
     Ok(CriteriaReport {
         head,
         chest,
+        deflection,
+        neck,
         femur,
         tibia,
+        legform,
+        bric: bric_value,
     })
 }
 
+/// `f` of the group when there is one, its errors labelled with the group.
+fn region<T>(
+    g: &Option<ChannelGroup>,
+    f: impl Fn(&ChannelGroup) -> Result<T, CriteriaError>,
+) -> Result<Option<T>, CriteriaError> {
+    g.as_ref()
+        .map(|g| f(g).map_err(|e| in_group(&g.label, e)))
+        .transpose()
+}
+
+/// `f` of each group with its part name, errors labelled with the group.
+fn parts<T>(
+    groups: &[ChannelGroup],
+    f: impl Fn(&ChannelGroup) -> Result<T, CriteriaError>,
+) -> Result<Vec<(String, T)>, CriteriaError> {
+    groups
+        .iter()
+        .map(|g| {
+            f(g).map(|r| (g.part.clone(), r))
+                .map_err(|e| in_group(&g.label, e))
+        })
+        .collect()
+}
+
 fn in_group(label: &str, e: CriteriaError) -> CriteriaError {
-    CriteriaError::InGroup {
-        label: label.to_string(),
-        source: Box::new(e),
+    match e {
+        CriteriaError::InGroup { .. } => e,
+        e => CriteriaError::InGroup {
+            label: label.to_string(),
+            source: Box::new(e),
+        },
     }
 }
 
@@ -188,228 +314,4 @@ fn tibia_criteria(s: &[Signal], compression_only: bool) -> Result<TibiaCriteria,
         index: tibia_index(&s[0], &s[1], &s[2], HYBRID3_50M, compression_only)?,
         compression: tibia_compression(&s[2])?,
     })
-}
-
-impl CriteriaReport {
-    /// One flat JSON object; head keys `hic15`, `hic15_t1`, `hic15_t2`, `hic36`,
-    /// `hic36_t1`, `hic36_t2`, `head_3ms`, `head_3ms_cumulative` (g, s), femur
-    /// `femur_peak_compression` (N, positive), `femur_ncap_corridor_exceeded`,
-    /// tibia `tibia_index`, plus times, chest values and risks.
-    pub fn to_json(&self) -> Value {
-        let mut m = Map::new();
-        let mut put = |k: &str, v: Value| m.insert(k.to_string(), v);
-        if let Some(h) = &self.head {
-            for (name, x) in [("hic15", h.hic15), ("hic36", h.hic36)] {
-                put(name, json!(x.value));
-                put(&format!("{name}_t1"), json!(x.t1));
-                put(&format!("{name}_t2"), json!(x.t2));
-            }
-            put("head_3ms", json!(h.clip3ms.value));
-            put("head_3ms_t_start", json!(h.clip3ms.t_start));
-            put("head_3ms_t_end", json!(h.clip3ms.t_end));
-            put("head_3ms_cumulative", json!(h.clip3ms_cumulative.value));
-            put("head_peak", json!(h.peak.value));
-            put("head_peak_t", json!(h.peak.time));
-            put(
-                "head_ais3_risk_nhtsa",
-                json!(risk::head_ais3_nhtsa(h.hic15.value)),
-            );
-        }
-        if let Some(c) = &self.chest {
-            put("chest_3ms", json!(c.clip3ms.value));
-            put("chest_3ms_cumulative", json!(c.clip3ms_cumulative.value));
-        }
-        if let Some(f) = &self.femur {
-            put("femur_peak_compression", json!(f.peak_compression.value));
-            put("femur_peak_compression_t", json!(f.peak_compression.time));
-            put("femur_fmvss208_exceeded", json!(f.fmvss208_exceeded));
-            put(
-                "femur_ncap_corridor_exceeded",
-                json!(f.ncap_corridor.exceeded),
-            );
-            put(
-                "femur_ncap_corridor_utilisation",
-                json!(f.ncap_corridor.utilisation),
-            );
-            put(
-                "femur_kth_ais2_risk",
-                json!(risk::femur_kth_ais2(f.peak_compression.value / 1e3)),
-            );
-        }
-        if let Some(t) = &self.tibia {
-            put("tibia_index", json!(t.index.value));
-            put("tibia_index_t", json!(t.index.time));
-            put("tibia_compression", json!(t.compression.value));
-        }
-        Value::Object(m)
-    }
-
-    /// Rows for a table, judged by `protocol` only: value, limit, rating,
-    /// colour band. A criterion the protocol sets no limit for is listed
-    /// with its value alone.
-    pub fn rows(&self, protocol: Protocol) -> Vec<Row> {
-        use Protocol::*;
-        let mut rows = Vec::new();
-        if let Some(h) = &self.head {
-            let hic15 = h.hic15.value;
-            rows.push(match protocol {
-                Fmvss208 => checked("HIC15", hic15, "", 700.0, "FMVSS 208 S6.2(b)"),
-                EuroNcapFrontal => scored(
-                    "HIC15",
-                    hic15,
-                    "",
-                    (700.0, rating::HEAD_HIC15.source),
-                    &rating::HEAD_HIC15,
-                ),
-                Gtr9Pedestrian => headform(hic15),
-            });
-            rows.push(match protocol {
-                Fmvss208 => checked("HIC36", h.hic36.value, "", 1000.0, "FMVSS 208 S6.2(a)"),
-                _ => info("HIC36", h.hic36.value, ""),
-            });
-            let clip = h.clip3ms.value;
-            rows.push(match protocol {
-                EuroNcapFrontal => scored(
-                    "head 3 ms (continuous)",
-                    clip,
-                    "g",
-                    (80.0, rating::HEAD_3MS.source),
-                    &rating::HEAD_3MS,
-                ),
-                _ => info("head 3 ms (continuous)", clip, "g"),
-            });
-            rows.push(info(
-                "head 3 ms (cumulative)",
-                h.clip3ms_cumulative.value,
-                "g",
-            ));
-        }
-        if let Some(c) = &self.chest {
-            rows.push(info("chest 3 ms (continuous)", c.clip3ms.value, "g"));
-            let cumulative = c.clip3ms_cumulative.value;
-            rows.push(match protocol {
-                Fmvss208 => checked(
-                    "chest 3 ms (cumulative)",
-                    cumulative,
-                    "g",
-                    60.0,
-                    "FMVSS 208 S6.3",
-                ),
-                _ => info("chest 3 ms (cumulative)", cumulative, "g"),
-            });
-        }
-        if let Some(f) = &self.femur {
-            let p = f.peak_compression.value;
-            rows.push(match protocol {
-                Fmvss208 => checked(
-                    "femur peak compression",
-                    p,
-                    "N",
-                    FMVSS208_FEMUR_LIMIT,
-                    "FMVSS 208 S6.5",
-                ),
-                EuroNcapFrontal => scored(
-                    "femur peak compression",
-                    p,
-                    "N",
-                    (FEMUR_COMPRESSION.lower, FEMUR_COMPRESSION.source),
-                    &FEMUR_COMPRESSION,
-                ),
-                Gtr9Pedestrian => info("femur peak compression", p, "N"),
-            });
-            if protocol == EuroNcapFrontal {
-                rows.push(checked(
-                    "femur Euro NCAP corridor utilisation",
-                    f.ncap_corridor.utilisation,
-                    "",
-                    1.0,
-                    "Euro NCAP 9.07→7.56 kN [X]",
-                ));
-            }
-        }
-        if let Some(t) = &self.tibia {
-            let (ti, c) = (t.index.value, t.compression.value);
-            if protocol == EuroNcapFrontal {
-                rows.push(scored(
-                    "tibia index",
-                    ti,
-                    "",
-                    (1.3, rating::TIBIA_INDEX.source),
-                    &rating::TIBIA_INDEX,
-                ));
-                rows.push(scored(
-                    "tibia compression",
-                    c,
-                    "N",
-                    (8000.0, rating::TIBIA_COMPRESSION.source),
-                    &rating::TIBIA_COMPRESSION,
-                ));
-            } else {
-                rows.push(info("tibia index", ti, ""));
-                rows.push(info("tibia compression", c, "N"));
-            }
-        }
-        rows
-    }
-}
-
-/// The GTR 9 / UN R127 headform reading of HIC15: met at ≤ 1000, allowed
-/// only on the relaxation zone at ≤ 1700, else exceeded.
-fn headform(hic15: f64) -> Row {
-    let (rating, band) = if hic15 <= GTR9_HIC15 {
-        ("met", Band::Green)
-    } else if hic15 <= GTR9_HIC15_RELAXATION {
-        ("relaxation zone only (≤ 1700)", Band::Orange)
-    } else {
-        ("exceeded", Band::Red)
-    };
-    Row {
-        limit: Some((GTR9_HIC15, "UN GTR 9 / UN R127 adult headform")),
-        rating: rating.to_string(),
-        band: Some(band),
-        ..info("HIC15", hic15, "")
-    }
-}
-
-fn info(criterion: &'static str, value: f64, unit: &'static str) -> Row {
-    Row {
-        criterion,
-        value,
-        unit,
-        limit: None,
-        rating: String::new(),
-        band: None,
-    }
-}
-
-fn checked(
-    criterion: &'static str,
-    value: f64,
-    unit: &'static str,
-    limit: f64,
-    source: &'static str,
-) -> Row {
-    let exceeded = value > limit;
-    Row {
-        limit: Some((limit, source)),
-        rating: if exceeded { "exceeded" } else { "met" }.to_string(),
-        band: Some(if exceeded { Band::Red } else { Band::Green }),
-        ..info(criterion, value, unit)
-    }
-}
-
-fn scored(
-    criterion: &'static str,
-    value: f64,
-    unit: &'static str,
-    limit: (f64, &'static str),
-    scale: &PerformanceLimits,
-) -> Row {
-    let points = scale.points(value, 4.0);
-    Row {
-        limit: Some(limit),
-        rating: format!("{points:.2}/4 pts"),
-        band: Some(Band::from_points(points, 4.0)),
-        ..info(criterion, value, unit)
-    }
 }
