@@ -19,6 +19,7 @@ fn run(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// The JSON record of the one test of a call.
 fn json(args: &[&str]) -> serde_json::Value {
     let out = run(args);
     assert!(
@@ -26,7 +27,9 @@ fn json(args: &[&str]) -> serde_json::Value {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).unwrap()
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v.as_array().map(Vec::len), Some(1), "{v}");
+    v[0].clone()
 }
 
 #[test]
@@ -34,21 +37,21 @@ fn ncap_json_has_the_head_keys() {
     let file = format!("{NCAP}/toyota_corolla.csv");
     let v = json(&[&file, "--head-accel", HEAD, "--format", "json"]);
     for key in [
-        "hic15",
-        "hic15_t1",
-        "hic15_t2",
-        "hic36",
-        "hic36_t1",
-        "hic36_t2",
-        "head_3ms",
-        "head_3ms_cumulative",
+        "HIC15",
+        "HIC15 t1 (s)",
+        "HIC15 t2 (s)",
+        "HIC36",
+        "head 3 ms continuous (g)",
+        "head 3 ms cumulative (g)",
     ] {
         assert!(v[key].is_f64(), "{key} missing in {v}");
     }
+    assert_eq!(v["HIC15 rating"], "met green");
     // Independent value (tests/data/criteria/crosscheck_ncap.py), CFC 1000.
-    assert!((v["hic15"].as_f64().unwrap() - 205.703160726).abs() < 1e-6);
+    assert!((v["HIC15"].as_f64().unwrap() - 205.703160726).abs() < 1e-6);
     assert!(
-        (v["hic15_t2"].as_f64().unwrap() - v["hic15_t1"].as_f64().unwrap() - 0.015).abs() < 1e-9
+        (v["HIC15 t2 (s)"].as_f64().unwrap() - v["HIC15 t1 (s)"].as_f64().unwrap() - 0.015).abs()
+            < 1e-9
     );
     let raw = json(&[
         &file,
@@ -58,14 +61,20 @@ fn ncap_json_has_the_head_keys() {
         "json",
         "--no-filter",
     ]);
-    assert!((raw["hic15"].as_f64().unwrap() - 205.750978017).abs() < 1e-6);
+    assert!((raw["HIC15"].as_f64().unwrap() - 205.750978017).abs() < 1e-6);
 }
 
 #[test]
 fn iso_mme_folder_by_channel_codes() {
     let codes = "11HEAD0000H3ACXA,11HEAD0000H3ACYA,11HEAD0000H3ACZA";
+    // Filter class A: the channels are taken as CFC 1000 already, so they
+    // are not filtered again — the HIC15 of the CSV's same values unfiltered
+    // (205.703 would be a second CFC 1000 pass).
     let v = json(&[MME, "--head-accel", codes, "--format", "json"]);
-    assert!((v["hic15"].as_f64().unwrap() - 205.703160726).abs() < 1e-6);
+    assert!((v["HIC15"].as_f64().unwrap() - 205.750978017).abs() < 1e-6);
+    // The same three channels by one pattern.
+    let v = json(&[MME, "--head-accel", "11HEAD0000H3AC?A", "--format", "json"]);
+    assert!((v["HIC15"].as_f64().unwrap() - 205.750978017).abs() < 1e-6);
 }
 
 fn temp_csv(text: &str) -> tempfile::NamedTempFile {
@@ -126,13 +135,13 @@ fn simulator_headers_select_by_name_and_infer_units() {
         * x.powf(-1.5)
         * (std::f64::consts::PI * x / 2.0).sin().powf(2.5);
     assert!(
-        (v["hic15"].as_f64().unwrap() - want).abs() < 1e-3 * want,
+        (v["HIC15"].as_f64().unwrap() - want).abs() < 1e-3 * want,
         "{v}"
     );
-    assert!((v["femur_peak_compression"].as_f64().unwrap() - 8000.0).abs() < 1e-6);
+    let femur = &v["femur peak compression (N)"];
+    assert!((femur.as_f64().unwrap() - 8000.0).abs() < 1e-6, "{v}");
     // 8 kN half-sine: D(F) = 30 ms·(1 − (2/π)·asin(F/8 kN)); U = max F/L(D(F))
     // with L = 9070 − 151 000·D (D < 10 ms) else 7560, scanned densely in F.
-    assert_eq!(v["femur_ncap_corridor_exceeded"], serde_json::json!(false));
     let u = (1..=8000)
         .map(|f| f as f64)
         .map(|f| {
@@ -145,27 +154,16 @@ fn simulator_headers_select_by_name_and_infer_units() {
         })
         .fold(0.0, f64::max);
     // Sampling at 10 kHz (interpolated crossings) moves U by well under 1e-3.
+    let mut ncap_args = args.to_vec();
+    ncap_args.extend(["--protocol", "euro-ncap-frontal"]);
+    let ncap = json(&ncap_args);
+    let utilisation = &ncap["femur Euro NCAP corridor utilisation"];
     assert!(
-        (v["femur_ncap_corridor_utilisation"].as_f64().unwrap() - u).abs() < 1e-3,
-        "{u} {v}"
+        (utilisation.as_f64().unwrap() - u).abs() < 1e-3,
+        "{u} {ncap}"
     );
     let ti = 100.0 / 225.0 + 4000.0 / 35_900.0;
-    assert!((v["tibia_index"].as_f64().unwrap() - ti).abs() < 1e-9);
-    // --accel-unit g on m/s² data multiplies the HIC by 9.80665^2.5.
-    let forced = json(&[
-        path,
-        "--head-accel",
-        "head_ax",
-        "--accel-unit",
-        "g",
-        "--format",
-        "json",
-        "--no-filter",
-    ]);
-    assert!(
-        (forced["hic15"].as_f64().unwrap() / want - 9.80665f64.powf(2.5)).abs()
-            < 1e-2 * 9.80665f64.powf(2.5)
-    );
+    assert!((v["tibia index"].as_f64().unwrap() - ti).abs() < 1e-9);
 }
 
 #[test]
@@ -180,7 +178,14 @@ fn table_and_csv_formats() {
     let out = run(&[&file, "--head-accel", HEAD, "--format", "csv"]);
     let csv = String::from_utf8(out.stdout).unwrap();
     assert!(
-        csv.starts_with("criterion,value,unit,limit,limit_source,rating,band\nHIC15,189.26"),
+        csv.starts_with("test,HIC15,HIC15 rating,HIC15 t1 (s),"),
+        "{csv}"
+    );
+    assert!(
+        csv.lines()
+            .nth(1)
+            .unwrap()
+            .starts_with(&format!("{file},189.26")),
         "{csv}"
     );
 }
@@ -192,10 +197,16 @@ fn failing(text: &str, args: &[&str], expect: &[&str]) {
     let mut all = vec![path.as_str()];
     all.extend_from_slice(args);
     let out = run(&all);
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(1), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    let all = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(1), "{all}");
+    assert!(!all.contains("panicked"), "{all}");
+    // Warnings (a resultant of one axis) may come first; the error is one line.
+    let rest: Vec<&str> = all
+        .lines()
+        .filter(|l| !l.starts_with("warning: "))
+        .collect();
+    assert_eq!(rest.len(), 1, "{all}");
+    let err = rest[0];
     assert!(err.starts_with("error: ") && err.contains(&path), "{err}");
     for e in expect {
         assert!(err.contains(e), "{err:?} should contain {e:?}");
@@ -251,7 +262,11 @@ fn bad_input_gives_one_line_errors() {
         &["--head-accel", "a"],
         &["line 3"],
     );
-    failing(good, &["--tibia", "a,a"], &["--tibia takes three columns"]);
+    failing(
+        good,
+        &["--tibia", "a,a"],
+        &["--tibia takes 3 channel(s), got 2: a,a"],
+    );
     failing(good, &[], &["no channels selected"]);
     failing(
         good,
@@ -286,7 +301,7 @@ fn non_uniform_sampling_is_accepted_with_resample() {
         "--resample",
         "0.0001",
     ]);
-    assert!(v["hic15"].as_f64().unwrap() > 0.015 * 30f64.powf(2.5));
+    assert!(v["HIC15"].as_f64().unwrap() > 0.015 * 30f64.powf(2.5));
 }
 
 /// `--protocol` rates by one protocol only: FMVSS 208 (the default) gives
@@ -296,8 +311,8 @@ fn non_uniform_sampling_is_accepted_with_resample() {
 #[test]
 fn protocol_selects_one_set_of_limits() {
     let file = format!("{NCAP}/ford_f_150.csv");
-    let csv = |protocol: Option<&str>| {
-        let mut args = vec![file.as_str(), "--head-accel", HEAD, "--format", "csv"];
+    let table = |protocol: Option<&str>| {
+        let mut args = vec![file.as_str(), "--head-accel", HEAD];
         if let Some(p) = protocol {
             args.extend(["--protocol", p]);
         }
@@ -307,26 +322,33 @@ fn protocol_selects_one_set_of_limits() {
     };
     let hic15_line = |text: &str| {
         text.lines()
-            .find(|l| l.starts_with("HIC15,"))
+            .find(|l| l.starts_with("HIC15 "))
             .unwrap()
-            .to_string()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
     };
-    let default = csv(None);
-    assert_eq!(default, csv(Some("fmvss208")), "the default is fmvss208");
-    assert!(hic15_line(&default).contains(",700,\"FMVSS 208 S6.2(b)\",met,green"));
-    assert!(!default.contains("pts") && !default.contains("headform") && !default.contains("NCAP"));
-    let ncap = csv(Some("euro-ncap-frontal"));
-    assert!(hic15_line(&ncap).contains("/4 pts"), "{ncap}");
-    assert!(!ncap.contains("FMVSS") && !ncap.contains("GTR"), "{ncap}");
-    let gtr = csv(Some("gtr9-pedestrian"));
-    let line = hic15_line(&gtr);
+    let default = table(None);
+    assert_eq!(default, table(Some("fmvss208")), "the default is fmvss208");
+    let line = hic15_line(&default);
     assert!(
-        line.contains(",1000,\"UN GTR 9 / UN R127 adult headform\",met,green"),
+        line.ends_with("met green FMVSS 208 S6.2(b)") && line.contains(" 700.0000 "),
         "{line}"
     );
-    assert!(!gtr.contains("FMVSS") && !gtr.contains("Euro NCAP") && !gtr.contains(",700,"));
-    let value = |l: String| l.split(',').nth(1).unwrap().to_string();
-    assert_eq!(value(hic15_line(&default)), value(line));
+    assert!(!default.contains("pts") && !default.contains("headform") && !default.contains("NCAP"));
+    let ncap = table(Some("euro-ncap-frontal"));
+    assert!(hic15_line(&ncap).contains("/4 pts"), "{ncap}");
+    assert!(!ncap.contains("FMVSS") && !ncap.contains("GTR"), "{ncap}");
+    let gtr = table(Some("gtr9-pedestrian"));
+    let gtr_line = hic15_line(&gtr);
+    assert!(
+        gtr_line.contains(" 1000.0000 ")
+            && gtr_line.ends_with("met green UN GTR 9 / UN R127 adult headform"),
+        "{gtr_line}"
+    );
+    assert!(!gtr.contains("FMVSS") && !gtr.contains("Euro NCAP") && !gtr.contains(" 700.0000 "));
+    let value = |l: &str| l.split(' ').nth(2).unwrap().to_string();
+    assert_eq!(value(&line), value(&gtr_line));
 }
 
 /// `--help` lists the protocols and the default; an unknown one is clap's

@@ -62,16 +62,9 @@ fn components(file: &str) -> Vec<Signal> {
 
 fn input(file: &str, filter: bool) -> CriteriaInput {
     CriteriaInput {
-        head: Some(ChannelGroup {
-            label: file.to_string(),
-            signals: components(file),
-        }),
-        chest: None,
-        femur: None,
-        tibia: None,
+        head: Some(ChannelGroup::raw(file, components(file))),
         filter,
-        femur_mode: DurationMode::Cumulative,
-        tibia_compression_only: false,
+        ..CriteriaInput::default()
     }
 }
 

@@ -259,16 +259,9 @@ fn report_rejects_wrong_channel_counts() {
     use injury_sim::criteria::report::{compute_report, ChannelGroup, CriteriaInput};
     let s = sampled(1e-4, 500, |_| -1000.0);
     let input = CriteriaInput {
-        head: None,
-        chest: None,
-        femur: Some(ChannelGroup {
-            label: "femur (a, b)".into(),
-            signals: vec![s.clone(), s],
-        }),
-        tibia: None,
+        femur: vec![ChannelGroup::raw("femur (a, b)", vec![s.clone(), s])],
         filter: true,
-        femur_mode: DurationMode::Cumulative,
-        tibia_compression_only: false,
+        ..CriteriaInput::default()
     };
     let err = compute_report(&input).unwrap_err().to_string();
     assert_eq!(err, "femur (a, b): 2 channel(s) given, 1 (Fz) expected");

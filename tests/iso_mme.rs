@@ -281,7 +281,7 @@ fn criteria_reads_the_export_folder_and_mme_file() {
         );
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         // The same raw samples, filter and HIC: the report's value.
-        let got = v["hic15"].as_f64().unwrap();
+        let got = v[0]["HIC15"].as_f64().unwrap();
         assert!((got - hic15).abs() <= 1e-9 * hic15, "{got} against {hic15}");
     }
 }
@@ -333,7 +333,7 @@ fn a_sample_count_that_disagrees_with_the_header_is_an_error() {
     assert_eq!(
         e.to_string(),
         format!(
-            "{}: field 'Number of samples': '1418' but the file holds 1419 values",
+            "{}: channel D0HEAD0000VHACY0: 'Number of samples' is '1418' but the file holds 1419 values",
             file.display()
         )
     );

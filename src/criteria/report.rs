@@ -230,7 +230,12 @@ pub fn compute_report(input: &CriteriaInput) -> Result<CriteriaReport, CriteriaE
         })
     })?;
     let legform = region(&input.legform, |g| {
-        let s = prepare(input, g, Cfc::C180, (3, 3, "3 (acceleration, bending, shear)"))?;
+        let s = prepare(
+            input,
+            g,
+            Cfc::C180,
+            (3, 3, "3 (acceleration, bending, shear)"),
+        )?;
         Legform::evaluate(&s[0], &s[1], &s[2].map(|m| m * 1e3))
     })?;
     let bric_value = region(&input.bric, |g| {
@@ -238,7 +243,10 @@ pub fn compute_report(input: &CriteriaInput) -> Result<CriteriaReport, CriteriaE
         bric(&[s[0].clone(), s[1].clone(), s[2].clone()], TAKHOUNTS_2013)
     })?;
     let femur = parts(&input.femur, |g| {
-        femur(&prepare(input, g, Cfc::C600, (1, 1, "1 (Fz)"))?[0], input.femur_mode)
+        femur(
+            &prepare(input, g, Cfc::C600, (1, 1, "1 (Fz)"))?[0],
+            input.femur_mode,
+        )
     })?;
     let tibia = parts(&input.tibia, |g| {
         let s = prepare(input, g, Cfc::C600, (3, 3, "3 (Mx, My, Fz)"))?;

@@ -61,20 +61,24 @@ impl CriteriaReport {
             let clip = h.clip3ms.value;
             rows.push(match protocol {
                 EuroNcapFrontal => {
-                    scored("head 3 ms (continuous)", clip, "g", 80.0, &rating::HEAD_3MS)
+                    scored("head 3 ms continuous", clip, "g", 80.0, &rating::HEAD_3MS)
                 }
-                _ => info("head 3 ms (continuous)", clip, "g"),
+                _ => info("head 3 ms continuous", clip, "g"),
             });
             let cumulative = h.clip3ms_cumulative.value;
-            rows.push(info("head 3 ms (cumulative)", cumulative, "g"));
+            rows.push(info("head 3 ms cumulative", cumulative, "g"));
             rows.push(info("head peak", h.peak.value, "g"));
             let risk = risk::head_ais3_nhtsa(hic15);
-            rows.push(info("head AIS3+ risk (NHTSA, HIC15)", risk, ""));
+            rows.push(info("head AIS3+ risk NHTSA", risk, ""));
         }
         if let Some(b) = &self.bric {
             rows.push(info("BrIC", b.value, ""));
             for (axis, p) in ["x", "y", "z"].iter().zip(b.peaks) {
-                rows.push(info(&format!("head peak angular velocity {axis}"), p.value, "rad/s"));
+                rows.push(info(
+                    &format!("head peak angular velocity {axis}"),
+                    p.value,
+                    "rad/s",
+                ));
             }
         }
         if let Some(n) = &self.neck {
@@ -83,7 +87,13 @@ impl CriteriaReport {
                 rows.push(checked("Nij", nij, "", 1.0, "FMVSS 208 S6.6(a)"));
                 let s = "FMVSS 208 S6.6(c)";
                 rows.push(checked("neck tension", t, "N", FMVSS208_NECK_TENSION, s));
-                rows.push(checked("neck compression", c, "N", FMVSS208_NECK_COMPRESSION, s));
+                rows.push(checked(
+                    "neck compression",
+                    c,
+                    "N",
+                    FMVSS208_NECK_COMPRESSION,
+                    s,
+                ));
             } else {
                 rows.push(info("Nij", nij, ""));
                 rows.push(info("neck tension", t, "N"));
@@ -92,17 +102,17 @@ impl CriteriaReport {
             rows.push(info("neck shear", n.shear.value, "N"));
         }
         if let Some(c) = &self.chest {
-            rows.push(info("chest 3 ms (continuous)", c.clip3ms.value, "g"));
+            rows.push(info("chest 3 ms continuous", c.clip3ms.value, "g"));
             let cumulative = c.clip3ms_cumulative.value;
             rows.push(match protocol {
                 Fmvss208 => checked(
-                    "chest 3 ms (cumulative)",
+                    "chest 3 ms cumulative",
                     cumulative,
                     "g",
                     60.0,
                     "FMVSS 208 S6.3",
                 ),
-                _ => info("chest 3 ms (cumulative)", cumulative, "g"),
+                _ => info("chest 3 ms cumulative", cumulative, "g"),
             });
         }
         if let Some(d) = &self.deflection {
@@ -115,9 +125,13 @@ impl CriteriaReport {
                     FMVSS208_DEFLECTION_MM,
                     "FMVSS 208 S6.4(b)",
                 ),
-                EuroNcapFrontal => {
-                    scored("chest deflection", mm, "mm", 42.0, &rating::CHEST_DEFLECTION)
-                }
+                EuroNcapFrontal => scored(
+                    "chest deflection",
+                    mm,
+                    "mm",
+                    42.0,
+                    &rating::CHEST_DEFLECTION,
+                ),
                 Gtr9Pedestrian => info("chest deflection", mm, "mm"),
             });
             rows.push(match protocol {
@@ -130,7 +144,9 @@ impl CriteriaReport {
             let p = f.peak_compression.value;
             rows.push(match protocol {
                 Fmvss208 => checked(&name, p, "N", FMVSS208_FEMUR_LIMIT, "FMVSS 208 S6.5"),
-                EuroNcapFrontal => scored(&name, p, "N", FEMUR_COMPRESSION.lower, &FEMUR_COMPRESSION),
+                EuroNcapFrontal => {
+                    scored(&name, p, "N", FEMUR_COMPRESSION.lower, &FEMUR_COMPRESSION)
+                }
                 Gtr9Pedestrian => info(&name, p, "N"),
             });
             if protocol == EuroNcapFrontal {
@@ -157,9 +173,24 @@ impl CriteriaReport {
         if let Some(l) = &self.legform {
             let source = "UN GTR 9 / EC 78/2009 legform";
             let values = [
-                ("legform tibia acceleration", l.tibia_accel.value, "g", GTR9_PHASE1.tibia_accel),
-                ("knee bending angle", l.bending.value, "deg", GTR9_PHASE1.bending),
-                ("knee shear displacement", l.shear.value, "mm", GTR9_PHASE1.shear),
+                (
+                    "legform tibia acceleration",
+                    l.tibia_accel.value,
+                    "g",
+                    GTR9_PHASE1.tibia_accel,
+                ),
+                (
+                    "knee bending angle",
+                    l.bending.value,
+                    "deg",
+                    GTR9_PHASE1.bending,
+                ),
+                (
+                    "knee shear displacement",
+                    l.shear.value,
+                    "mm",
+                    GTR9_PHASE1.shear,
+                ),
             ];
             for (name, value, unit, limit) in values {
                 rows.push(match protocol {
@@ -209,7 +240,13 @@ fn info(criterion: &str, value: f64, unit: &'static str) -> Row {
     }
 }
 
-fn checked(criterion: &str, value: f64, unit: &'static str, limit: f64, source: &'static str) -> Row {
+fn checked(
+    criterion: &str,
+    value: f64,
+    unit: &'static str,
+    limit: f64,
+    source: &'static str,
+) -> Row {
     let exceeded = value > limit;
     Row {
         limit: Some((limit, source)),

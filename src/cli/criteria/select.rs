@@ -1,0 +1,397 @@
+//! Which channels `criteria` takes from a test: the options' columns, codes
+//! and code patterns, or a dummy's standard set, each with how it is to be
+//! filtered (the filter-class letter of its code, `--cfc`, `--no-filter`).
+
+use super::{AccelUnit, Args};
+use clap::ValueEnum;
+use injury_sim::cases::occupant::Seat;
+use injury_sim::criteria::report::{ChannelGroup, CriteriaInput, Filtering};
+use injury_sim::criteria::DurationMode;
+use injury_sim::report::iso_mme::dummies::{Dummy, HYBRID_III_50M, PEDESTRIAN_50M};
+use injury_sim::signal::{
+    Cfc, ChannelSource, FilterState, IsoCode, IsoPattern, Quantity, Selected, SignalError,
+};
+use std::cell::Cell;
+
+/// The dummies of `--dummy`.
+#[derive(ValueEnum, Clone, Copy, Debug)]
+pub enum DummyArg {
+    /// Hybrid III 50th male (type code H3).
+    #[value(name = "hybrid3-50")]
+    Hybrid3_50,
+    /// 50th percentile male pedestrian (type code VH, human body model).
+    #[value(name = "pedestrian-50")]
+    Pedestrian50,
+}
+
+/// The seats of `--position` (ISO/TS 13499 position character).
+#[derive(ValueEnum, Clone, Copy, Debug)]
+pub enum PositionArg {
+    /// The three-wheeler driver, front middle (`2`).
+    Driver,
+    /// Rear bench left (`4`).
+    PassengerLeft,
+    /// Rear bench middle (`5`).
+    PassengerCentre,
+    /// Rear bench right (`6`).
+    PassengerRight,
+    /// Front left (`1`), a car's driver.
+    FrontLeft,
+    /// Front right (`3`).
+    FrontRight,
+}
+
+impl PositionArg {
+    fn iso(self) -> char {
+        match self {
+            PositionArg::Driver => Seat::Driver.iso_position(),
+            PositionArg::PassengerLeft => Seat::PassengerLeft.iso_position(),
+            PositionArg::PassengerCentre => Seat::PassengerCentre.iso_position(),
+            PositionArg::PassengerRight => Seat::PassengerRight.iso_position(),
+            PositionArg::FrontLeft => '1',
+            PositionArg::FrontRight => '3',
+        }
+    }
+}
+
+/// The channels to evaluate in `source`, as the options name them.
+pub fn input(source: &ChannelSource, args: &Args) -> Result<CriteriaInput, String> {
+    let file = source.path();
+    let cfc = args
+        .cfc
+        .iter()
+        .map(|s| parse_cfc(s).map(|(ch, c)| (ch, c, Cell::new(false))))
+        .collect::<Result<Vec<_>, _>>()?;
+    let accel_unit = args.accel_unit.map(|u| match u {
+        AccelUnit::G => "g",
+        AccelUnit::Ms2 => "m/s2",
+    });
+    let p = Picker {
+        source,
+        file: &file,
+        cfc,
+    };
+    let mut input = match args.dummy {
+        Some(d) => p.dummy_set(d, args.position.map(PositionArg::iso), accel_unit)?,
+        None => CriteriaInput::default(),
+    };
+    let acc = Quantity::Acceleration;
+    if !args.head_accel.is_empty() {
+        input.head = Some(p.components("head", &args.head_accel, acc, accel_unit)?);
+    }
+    if !args.chest_accel.is_empty() {
+        input.chest = Some(p.components("chest", &args.chest_accel, acc, accel_unit)?);
+    }
+    if let Some(d) = &args.chest_deflection {
+        let d = std::slice::from_ref(d);
+        input.chest_deflection = Some(p.fixed("--chest-deflection", "", d, &[Quantity::Length])?);
+    }
+    if !args.neck.is_empty() {
+        let q = [Quantity::Force, Quantity::Force, Quantity::Moment];
+        input.neck = Some(p.fixed("--neck", "", &args.neck, &q)?);
+    }
+    if !args.femur_force.is_empty() {
+        // Several femurs are told apart by their channel names.
+        let several = args.femur_force.len() > 1;
+        input.femur = (args.femur_force.iter())
+            .map(|f| {
+                let part = if several { f.as_str() } else { "" };
+                p.fixed(
+                    "--femur-force",
+                    part,
+                    std::slice::from_ref(f),
+                    &[Quantity::Force],
+                )
+            })
+            .collect::<Result<_, _>>()?;
+    }
+    if !args.tibia.is_empty() {
+        let q = [Quantity::Moment, Quantity::Moment, Quantity::Force];
+        input.tibia = vec![p.fixed("--tibia", "", &args.tibia, &q)?];
+    }
+    if !args.legform.is_empty() {
+        let q = [Quantity::Acceleration, Quantity::Angle, Quantity::Length];
+        input.legform = Some(p.fixed("--legform", "", &args.legform, &q)?);
+    }
+    if !args.head_angular_velocity.is_empty() {
+        let q = [Quantity::AngularVelocity; 3];
+        let w = &args.head_angular_velocity;
+        input.bric = Some(p.fixed("--head-angular-velocity", "", w, &q)?);
+    }
+    if let Some((ch, _, _)) = p.cfc.iter().find(|(_, _, used)| !used.get()) {
+        return Err(format!("{file}: --cfc {ch}: no selected channel matches"));
+    }
+    let none = input.head.is_none()
+        && input.chest.is_none()
+        && input.chest_deflection.is_none()
+        && input.neck.is_none()
+        && input.femur.is_empty()
+        && input.tibia.is_empty()
+        && input.legform.is_none()
+        && input.bric.is_none();
+    if none {
+        return Err(format!("{file}: no channels selected; use --dummy, --head-accel, --chest-accel, --chest-deflection, --neck, --femur-force, --tibia, --legform or --head-angular-velocity"));
+    }
+    input.filter = !args.no_filter;
+    input.femur_mode = match args.femur_continuous {
+        true => DurationMode::Continuous,
+        false => DurationMode::Cumulative,
+    };
+    input.tibia_compression_only = args.tibia_compression_only;
+    Ok(input)
+}
+
+/// `CH=CLASS` of `--cfc`.
+fn parse_cfc(s: &str) -> Result<(String, Cfc), String> {
+    let bad = || format!("--cfc {s}: expected CHANNEL=CLASS with CLASS 1000, 600, 180 or 60");
+    let (ch, class) = s.rsplit_once('=').ok_or_else(bad)?;
+    let cfc = match class.trim() {
+        "1000" => Cfc::C1000,
+        "600" => Cfc::C600,
+        "180" => Cfc::C180,
+        "60" => Cfc::C60,
+        _ => return Err(bad()),
+    };
+    Ok((ch.trim().to_string(), cfc))
+}
+
+/// Selects channels of one test and records which `--cfc` entries applied.
+struct Picker<'a> {
+    source: &'a ChannelSource,
+    file: &'a str,
+    cfc: Vec<(String, Cfc, Cell<bool>)>,
+}
+
+impl Picker<'_> {
+    /// An accelerometer group: every channel the specs match, the x, y, z
+    /// components in that order (a resultant channel only when no
+    /// component matched). Warns when fewer than three axes remain.
+    fn components(
+        &self,
+        region: &str,
+        specs: &[String],
+        quantity: Quantity,
+        unit: Option<&str>,
+    ) -> Result<ChannelGroup, String> {
+        let mut found: Vec<Selected> = Vec::new();
+        for spec in specs {
+            for s in self.source.select(spec, quantity, unit).map_err(msg)? {
+                if !found.iter().any(|f| f.name == s.name) {
+                    found.push(s);
+                }
+            }
+        }
+        if found.iter().any(|s| s.direction != Some('R')) {
+            found.retain(|s| s.direction != Some('R'));
+        }
+        found.sort_by_key(|s| "XYZ".find(s.direction.unwrap_or(' ')).unwrap_or(3));
+        if found.len() > 3 {
+            let names = names(&found);
+            return Err(format!(
+                "{}: {region} acceleration: {} channels match ({names}); at most three components",
+                self.file,
+                found.len()
+            ));
+        }
+        let resultant = found.len() == 1 && found[0].direction == Some('R');
+        if found.len() < 3 && !resultant {
+            log::warn!(
+                "{}: {region} acceleration from {} axis/axes ({}): a resultant of fewer than three axes is not the criterion's resultant",
+                self.file,
+                found.len(),
+                names(&found)
+            );
+        }
+        self.group(region, "", found)
+    }
+
+    /// A group of one channel per quantity in `quantities`, one spec each;
+    /// for three quantities a single spec may match the x, y and z channels.
+    fn fixed(
+        &self,
+        option: &str,
+        part: &str,
+        specs: &[String],
+        quantities: &[Quantity],
+    ) -> Result<ChannelGroup, String> {
+        let region = option.trim_start_matches("--").replace('-', " ");
+        let n = quantities.len();
+        let found = if specs.len() == 1 && n == 3 && self.is_iso() {
+            let found = self.source.select(&specs[0], quantities[0], None);
+            let mut found = found.map_err(msg)?;
+            found.retain(|s| s.direction != Some('R'));
+            found.sort_by_key(|s| "XYZ".find(s.direction.unwrap_or(' ')).unwrap_or(3));
+            let dirs: String = found.iter().filter_map(|s| s.direction).collect();
+            if dirs != "XYZ" {
+                return Err(format!(
+                    "{}: {option} {}: needs one x, y and z channel, matches {}",
+                    self.file,
+                    specs[0],
+                    names(&found)
+                ));
+            }
+            found
+        } else if specs.len() != n {
+            return Err(format!(
+                "{}: {option} takes {n} channel(s), got {}: {}",
+                self.file,
+                specs.len(),
+                specs.join(",")
+            ));
+        } else {
+            specs
+                .iter()
+                .zip(quantities)
+                .map(|(s, q)| self.source.select_one(s, *q, None).map_err(msg))
+                .collect::<Result<Vec<_>, _>>()?
+        };
+        self.group(&region, part, found)
+    }
+
+    fn is_iso(&self) -> bool {
+        matches!(self.source, ChannelSource::IsoMme(_))
+    }
+
+    /// The group of `found`, each channel's filtering from its code's
+    /// filter class and the `--cfc` entries that match it.
+    fn group(
+        &self,
+        region: &str,
+        part: &str,
+        found: Vec<Selected>,
+    ) -> Result<ChannelGroup, String> {
+        let filtering = found
+            .iter()
+            .map(|s| {
+                let over = self.cfc.iter().find(|(ch, _, _)| self.names_channel(ch, &s.name));
+                match (s.state, over) {
+                    (FilterState::Filtered(c), Some((ch, _, _))) => Err(format!(
+                        "{}: --cfc {ch}: channel {} is already filtered at CFC {}; --cfc applies to raw channels",
+                        self.file,
+                        s.name,
+                        c.hz()
+                    )),
+                    (FilterState::Filtered(c), None) => Ok(Filtering::Prefiltered(c)),
+                    (_, Some((_, c, used))) => {
+                        used.set(true);
+                        Ok(Filtering::At(*c))
+                    }
+                    (_, None) => Ok(Filtering::Raw),
+                }
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let label = match part {
+            "" => format!("{region} ({})", names(&found)),
+            p => format!("{region} {p} ({})", names(&found)),
+        };
+        Ok(ChannelGroup {
+            label,
+            part: part.to_string(),
+            signals: found.into_iter().map(|s| s.signal).collect(),
+            filtering,
+        })
+    }
+
+    /// True when `--cfc`'s channel `ch` names `name`: a code pattern
+    /// matching the code, or the same column.
+    fn names_channel(&self, ch: &str, name: &str) -> bool {
+        match (IsoPattern::parse(ch), IsoCode::parse(name)) {
+            (Ok(p), Ok(code)) if self.is_iso() => p.matches(&code),
+            _ => ch == name,
+        }
+    }
+
+    /// The standard channels of `dummy` at `position` (any when `None`):
+    /// head acceleration, upper neck Fx Fz My, chest acceleration and
+    /// deflection, each femur's Fz, each tibia cell's Mx My Fz, and the head
+    /// angular velocity when the test has it.
+    fn dummy_set(
+        &self,
+        dummy: DummyArg,
+        position: Option<char>,
+        accel_unit: Option<&str>,
+    ) -> Result<CriteriaInput, String> {
+        if !self.is_iso() {
+            return Err(format!(
+                "{}: --dummy needs an ISO-MME test (folder or .mme file)",
+                self.file
+            ));
+        }
+        let d: &Dummy = match dummy {
+            DummyArg::Hybrid3_50 => &HYBRID_III_50M,
+            DummyArg::Pedestrian50 => &PEDESTRIAN_50M,
+        };
+        let pos = position.unwrap_or('?');
+        let code = |loc: &str, what: &str| format!("?{pos}{loc}{}{what}?", d.type_code);
+        let at = |sensor: &str, what: &[&str]| {
+            let loc = d.location(sensor)?;
+            Some(what.iter().map(|w| code(loc, w)).collect::<Vec<_>>())
+        };
+        let mut input = CriteriaInput::default();
+        let (force, moment) = (Quantity::Force, Quantity::Moment);
+        if let Some(c) = at("head", &["ACX", "ACY", "ACZ"]) {
+            input.head = Some(self.components("head", &c, Quantity::Acceleration, accel_unit)?);
+        }
+        if let Some(c) = at("chest", &["ACX", "ACY", "ACZ"]) {
+            input.chest = Some(self.components("chest", &c, Quantity::Acceleration, accel_unit)?);
+        }
+        if let Some(c) = at("chest_deflection", &["DSX"]) {
+            let g = self.fixed("chest deflection", "", &c, &[Quantity::Length])?;
+            input.chest_deflection = Some(g);
+        }
+        if let Some(c) = at("upper_neck", &["FOX", "FOZ", "MOY"]) {
+            input.neck = Some(self.fixed("neck", "", &c, &[force, force, moment])?);
+        }
+        for (sensor, _) in d.sensors.iter().filter(|(s, _)| s.starts_with("femur")) {
+            let c = at(sensor, &["FOZ"]).unwrap_or_default();
+            input
+                .femur
+                .push(self.fixed("femur", &part(sensor), &c, &[force])?);
+        }
+        let cells = d
+            .sensors
+            .iter()
+            .filter(|(s, _)| s.starts_with("tibia_upper") || s.starts_with("tibia_lower"));
+        for (sensor, _) in cells {
+            let c = at(sensor, &["MOX", "MOY", "FOZ"]).unwrap_or_default();
+            let q = [moment, moment, force];
+            input
+                .tibia
+                .push(self.fixed("tibia", &part(sensor), &c, &q)?);
+        }
+        let av = at("head", &["AVX", "AVY", "AVZ"]).unwrap_or_default();
+        let indexed = |c: &String| match (self.source, IsoPattern::parse(c)) {
+            (ChannelSource::IsoMme(test), Ok(p)) => test.select(&p).is_ok(),
+            _ => false,
+        };
+        let has_av = !av.is_empty() && av.iter().all(indexed);
+        if has_av {
+            let q = [Quantity::AngularVelocity; 3];
+            input.bric = Some(self.fixed("head angular velocity", "", &av, &q)?);
+        }
+        Ok(input)
+    }
+}
+
+/// "upper left" of `tibia_upper_l`, "left" of `femur_left`.
+fn part(sensor: &str) -> String {
+    let words: Vec<&str> = sensor
+        .split('_')
+        .skip(1)
+        .map(|w| match w {
+            "l" => "left",
+            "r" => "right",
+            w => w,
+        })
+        .collect();
+    words.join(" ")
+}
+
+fn names(found: &[Selected]) -> String {
+    let names: Vec<&str> = found.iter().map(|s| s.name.as_str()).collect();
+    names.join(", ")
+}
+
+fn msg(e: SignalError) -> String {
+    e.to_string()
+}
