@@ -378,3 +378,61 @@ fn protocol_help_and_bad_value() {
         err.contains("fmvss208, euro-ncap-frontal, gtr9-pedestrian") && !err.contains("panicked")
     );
 }
+
+/// Chest deflection of a steady compression ramp D(t) = v·t (the J211
+/// channel negative in compression): the CFC 180 filter passes a linear
+/// trend unchanged, so the peak is v·t_end and VC = 1.3·(D/0.229 m)·v at
+/// the last sample the 4-point difference reaches (UN R94 SF and b).
+#[test]
+fn chest_deflection_and_vc_of_a_ramp() {
+    let (v, dt, n) = (1.0, 1e-4, 400);
+    let mut s = String::from("time (s),sternum (m)\n");
+    for k in 0..n {
+        writeln!(s, "{},{}", k as f64 * dt, -v * k as f64 * dt).unwrap();
+    }
+    let f = temp_csv(&s);
+    let args = [f.path().to_str().unwrap(), "--chest-deflection", "sternum"];
+    let out = json(&[&args[..], &["--format", "json"]].concat());
+    let peak = v * (n - 1) as f64 * dt;
+    let got = out["chest deflection (mm)"].as_f64().unwrap();
+    assert!((got - peak * 1e3).abs() < 1e-9, "{out}");
+    let vc = 1.3 * v * (n - 3) as f64 * dt / 0.229 * v;
+    assert!(
+        (out["VC (m/s)"].as_f64().unwrap() - vc).abs() < 1e-9 * vc,
+        "{out}"
+    );
+    assert_eq!(out["chest deflection rating"], "met green");
+}
+
+/// Legform peaks of constant channels (a constant passes the CFC 180
+/// filter exactly), the bending angle given in rad and the shear in m,
+/// rated against GTR 9 (170 g, 19°, 6 mm).
+#[test]
+fn legform_peaks_in_degrees_and_millimetres() {
+    let mut s = String::from("time (s),tibia_a (g),knee_bend (rad),knee_shear (m)\n");
+    for k in 0..300 {
+        writeln!(s, "{},-120,0.4,0.007", k as f64 * 1e-4).unwrap();
+    }
+    let f = temp_csv(&s);
+    let path = f.path().to_str().unwrap();
+    let args = [
+        path,
+        "--legform",
+        "tibia_a,knee_bend,knee_shear",
+        "--protocol",
+        "gtr9-pedestrian",
+        "--format",
+        "json",
+    ];
+    let v = json(&args);
+    assert!((v["legform tibia acceleration (g)"].as_f64().unwrap() - 120.0).abs() < 1e-9);
+    let deg = 0.4f64.to_degrees();
+    assert!(
+        (v["knee bending angle (deg)"].as_f64().unwrap() - deg).abs() < 1e-9,
+        "{v}"
+    );
+    assert!((v["knee shear displacement (mm)"].as_f64().unwrap() - 7.0).abs() < 1e-9);
+    assert_eq!(v["knee bending angle rating"], "exceeded red");
+    assert_eq!(v["knee shear displacement rating"], "exceeded red");
+    assert_eq!(v["legform tibia acceleration rating"], "met green");
+}
