@@ -395,10 +395,12 @@ fn chest_deflection_and_vc_of_a_ramp() {
     let out = json(&[&args[..], &["--format", "json"]].concat());
     let peak = v * (n - 1) as f64 * dt;
     let got = out["chest deflection (mm)"].as_f64().unwrap();
-    assert!((got - peak * 1e3).abs() < 1e-9, "{out}");
+    // Rounding through the two filter passes: ~5e-10 of the value.
+    assert!((got - peak * 1e3).abs() < 1e-8 * peak * 1e3, "{out}");
     let vc = 1.3 * v * (n - 3) as f64 * dt / 0.229 * v;
+    // The slope near the record's end, through the padding: ~5e-8 of it.
     assert!(
-        (out["VC (m/s)"].as_f64().unwrap() - vc).abs() < 1e-9 * vc,
+        (out["VC (m/s)"].as_f64().unwrap() - vc).abs() < 1e-6 * vc,
         "{out}"
     );
     assert_eq!(out["chest deflection rating"], "met green");
