@@ -268,29 +268,68 @@ fn many_tests_give_one_row_each() {
     );
 }
 
-/// A synthetic test of head angular velocity channels, filter class `D`
-/// (CFC 60, so used as they are), and the acceleration channels in g.
-fn angular_velocity_test(dir: &Path) {
-    let n = 1001;
+/// A synthetic ISO-MME test `name` in `dir`: each (code, unit, value)
+/// channel 0 except `value` from 10 to 40 ms, 100 ms at 10 kHz, written as
+/// filtered at the class its code says.
+fn synthetic(dir: &Path, name: &str, channels: &[(&str, &'static str, f64)]) {
     let pulse = |peak: f64| {
-        let v = (0..n)
+        let v = (0..1001)
             .map(|k| if (100..400).contains(&k) { peak } else { 0.0 })
             .collect();
         Signal::new(0.0, 1e-4, v)
     };
-    let channel = |code: &str, unit, signal| MmeChannel {
-        code: IsoCode::parse(code).unwrap(),
-        name: code.to_string(),
-        unit,
-        cfc: Some(60),
-        signal,
-    };
-    let channels = [
-        channel("11HEAD0000H3AVXD", "rad/s", pulse(10.0)),
-        channel("11HEAD0000H3AVYD", "rad/s", pulse(-20.0)),
-        channel("11HEAD0000H3AVZD", "deg/s", pulse(30.0)),
+    let channels: Vec<MmeChannel> = channels
+        .iter()
+        .map(|&(code, unit, value)| MmeChannel {
+            code: IsoCode::parse(code).unwrap(),
+            name: code.to_string(),
+            unit,
+            cfc: Some(60),
+            signal: pulse(value),
+        })
+        .collect();
+    write_test(dir, name, name, &channels).unwrap();
+}
+
+/// Head angular velocity channels, filter class `D` (CFC 60, so used as
+/// they are), the z channel in degrees per second.
+fn angular_velocity_test(dir: &Path) {
+    synthetic(
+        dir,
+        "av",
+        &[
+            ("11HEAD0000H3AVXD", "rad/s", 10.0),
+            ("11HEAD0000H3AVYD", "rad/s", -20.0),
+            ("11HEAD0000H3AVZD", "deg/s", 30.0),
+        ],
+    );
+}
+
+/// Knee sliders (compression negative), filter class `C` (CFC 180): the
+/// peak compressions on the Euro NCAP 6/15 mm scale, 10 mm giving
+/// 4·(15 − 10)/(15 − 6) = 2.22 points (orange: between 1/3 and 2/3).
+#[test]
+fn knee_slider_compression_on_the_euro_ncap_scale() {
+    let tmp = tempfile::tempdir().unwrap();
+    let knees = [
+        ("11KNSLLE00H3DSXC", "m", -0.010),
+        ("11KNSLRI00H3DSXC", "mm", -4.0),
     ];
-    write_test(dir, "av", "head angular velocity", &channels).unwrap();
+    synthetic(tmp.path(), "knee", &knees);
+    let dir = tmp.path().to_str().unwrap();
+    let args = [
+        dir,
+        "--knee-slider",
+        "11KNSLLE00H3DSX?,11KNSLRI00H3DSX?",
+        "--protocol",
+        "euro-ncap-frontal",
+    ];
+    let v = &records(&args)[0];
+    let left = "knee slider compression 11KNSLLE00H3DSX?";
+    close(number(v, &format!("{left} (mm)")), 10.0, 1e-12, "left");
+    assert_eq!(v[format!("{left} rating")], "2.22/4 pts orange");
+    let right = "knee slider compression 11KNSLRI00H3DSX? (mm)";
+    close(number(v, right), 4.0, 1e-12, "right");
 }
 
 /// BrIC of constant-velocity pulses about each axis: the peaks over the

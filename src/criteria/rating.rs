@@ -54,6 +54,13 @@ pub const FEMUR_COMPRESSION: PerformanceLimits = PerformanceLimits {
     lower: 7560.0,
     source: "Euro NCAP AOP [X pyisomme]",
 };
+/// Euro NCAP Hybrid III knee slider compressive displacement: 6 / 15 mm
+/// (the lower limit the EEVC cruciate-ligament limit, also UN R94's) [X].
+pub const KNEE_SLIDER: PerformanceLimits = PerformanceLimits {
+    higher: 6.0,
+    lower: 15.0,
+    source: "Euro NCAP AOP [X]",
+};
 /// Euro NCAP Tibia Index: 0.4 / 1.3 [X pyisomme].
 pub const TIBIA_INDEX: PerformanceLimits = PerformanceLimits {
     higher: 0.4,

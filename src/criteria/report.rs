@@ -7,7 +7,8 @@
 //! UN R94); upper-neck Fx, Fz, My CFC 600 for Nij (FMVSS 208 S6.6(a)(1))
 //! and neck forces CFC 1000 for the peak tension, compression and shear
 //! (FMVSS 208 S6.6(c) via 49 CFR 572); femur and tibia loads CFC 600;
-//! legform channels CFC 180; head angular velocity CFC 60 for BrIC. A
+//! legform channels and knee slider displacement CFC 180; head angular
+//! velocity CFC 60 for BrIC. A
 //! channel that is already filtered ([`Filtering::Prefiltered`]) is never
 //! filtered again.
 
@@ -77,6 +78,8 @@ pub struct CriteriaInput {
     pub femur: Vec<ChannelGroup>,
     /// Tibia Mx, My, Fz, one group per load cell.
     pub tibia: Vec<ChannelGroup>,
+    /// Hybrid III knee slider displacement (m, negative in compression), one group per knee.
+    pub knee: Vec<ChannelGroup>,
     /// Legform upper tibia acceleration, knee bending angle, knee shear displacement.
     pub legform: Option<ChannelGroup>,
     /// Head angular velocity about x, y, z.
@@ -159,6 +162,8 @@ pub struct CriteriaReport {
     pub femur: Vec<(String, FemurCriteria)>,
     /// Each tibia load cell, with its part name.
     pub tibia: Vec<(String, TibiaCriteria)>,
+    /// Each knee's peak slider compression (mm, positive), with its part name.
+    pub knee: Vec<(String, PeakAt)>,
     /// Pedestrian legform (knee angle in deg, shear in mm).
     pub legform: Option<Legform>,
     /// Brain Injury Criterion.
@@ -252,6 +257,10 @@ pub fn compute_report(input: &CriteriaInput) -> Result<CriteriaReport, CriteriaE
         let s = prepare(input, g, Cfc::C600, (3, 3, "3 (Mx, My, Fz)"))?;
         tibia_criteria(&s, input.tibia_compression_only)
     })?;
+    let knee = parts(&input.knee, |g| {
+        let d = prepare(input, g, Cfc::C180, (1, 1, "1 (displacement)"))?.remove(0);
+        PeakAt::max_of(&d, |x| (-1e3 * x).max(0.0))
+    })?;
     Ok(CriteriaReport {
         head,
         chest,
@@ -259,6 +268,7 @@ pub fn compute_report(input: &CriteriaInput) -> Result<CriteriaReport, CriteriaE
         neck,
         femur,
         tibia,
+        knee,
         legform,
         bric: bric_value,
     })

@@ -170,6 +170,13 @@ impl CriteriaReport {
                 rows.push(info(&c_name, c, "N"));
             }
         }
+        for (part, k) in &self.knee {
+            let name = named("knee slider compression", part);
+            rows.push(match protocol {
+                EuroNcapFrontal => scored(&name, k.value, "mm", 15.0, &rating::KNEE_SLIDER),
+                _ => info(&name, k.value, "mm"),
+            });
+        }
         if let Some(l) = &self.legform {
             let source = "UN GTR 9 / EC 78/2009 legform";
             let values = [

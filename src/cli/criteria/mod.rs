@@ -43,6 +43,9 @@ pub struct Args {
     /// Femur axial force channel(s), one femur each (N unless the header says kN; compression negative).
     #[arg(long, value_delimiter = ',', value_name = "CH[,CH]")]
     femur_force: Vec<String>,
+    /// Hybrid III knee slider displacement channel(s), one knee each (m unless the header says mm; negative in compression).
+    #[arg(long, value_delimiter = ',', value_name = "CH[,CH]")]
+    knee_slider: Vec<String>,
     /// Tibia moment and force channels of one load cell.
     #[arg(long, value_delimiter = ',', value_name = "MX,MY,FZ")]
     tibia: Vec<String>,

@@ -91,19 +91,10 @@ pub fn input(source: &ChannelSource, args: &Args) -> Result<CriteriaInput, Strin
         input.neck = Some(p.fixed("--neck", "", &args.neck, &q)?);
     }
     if !args.femur_force.is_empty() {
-        // Several femurs are told apart by their channel names.
-        let several = args.femur_force.len() > 1;
-        input.femur = (args.femur_force.iter())
-            .map(|f| {
-                let part = if several { f.as_str() } else { "" };
-                p.fixed(
-                    "--femur-force",
-                    part,
-                    std::slice::from_ref(f),
-                    &[Quantity::Force],
-                )
-            })
-            .collect::<Result<_, _>>()?;
+        input.femur = p.each("--femur-force", &args.femur_force, Quantity::Force)?;
+    }
+    if !args.knee_slider.is_empty() {
+        input.knee = p.each("--knee-slider", &args.knee_slider, Quantity::Length)?;
     }
     if !args.tibia.is_empty() {
         let q = [Quantity::Moment, Quantity::Moment, Quantity::Force];
@@ -127,10 +118,11 @@ pub fn input(source: &ChannelSource, args: &Args) -> Result<CriteriaInput, Strin
         && input.neck.is_none()
         && input.femur.is_empty()
         && input.tibia.is_empty()
+        && input.knee.is_empty()
         && input.legform.is_none()
         && input.bric.is_none();
     if none {
-        return Err(format!("{file}: no channels selected; use --dummy, --head-accel, --chest-accel, --chest-deflection, --neck, --femur-force, --tibia, --legform or --head-angular-velocity"));
+        return Err(format!("{file}: no channels selected; use --dummy, --head-accel, --chest-accel, --chest-deflection, --neck, --femur-force, --knee-slider, --tibia, --legform or --head-angular-velocity"));
     }
     input.filter = !args.no_filter;
     input.femur_mode = match args.femur_continuous {
@@ -203,6 +195,23 @@ impl Picker<'_> {
             );
         }
         self.group(region, "", found)
+    }
+
+    /// One single-channel group per spec (femurs, knees), told apart by
+    /// their channel names when there are several.
+    fn each(
+        &self,
+        option: &str,
+        specs: &[String],
+        quantity: Quantity,
+    ) -> Result<Vec<ChannelGroup>, String> {
+        let several = specs.len() > 1;
+        (specs.iter())
+            .map(|f| {
+                let part = if several { f.as_str() } else { "" };
+                self.fixed(option, part, std::slice::from_ref(f), &[quantity])
+            })
+            .collect()
     }
 
     /// A group of one channel per quantity in `quantities`, one spec each;
@@ -303,8 +312,8 @@ impl Picker<'_> {
 
     /// The standard channels of `dummy` at `position` (any when `None`):
     /// head acceleration, upper neck Fx Fz My, chest acceleration and
-    /// deflection, each femur's Fz, each tibia cell's Mx My Fz, and the head
-    /// angular velocity when the test has it.
+    /// deflection, each femur's Fz, each tibia cell's Mx My Fz, and the
+    /// knee sliders and head angular velocity when the test has them.
     fn dummy_set(
         &self,
         dummy: DummyArg,
@@ -335,7 +344,13 @@ impl Picker<'_> {
         if let Some(c) = at("chest", &["ACX", "ACY", "ACZ"]) {
             input.chest = Some(self.components("chest", &c, Quantity::Acceleration, accel_unit)?);
         }
-        if let Some(c) = at("chest_deflection", &["DSX"]) {
+        // Any fine location: Euro NCAP files write the deflection as CHST0003.
+        let chest_any = |c: Vec<String>| -> Vec<String> {
+            c.iter()
+                .map(|c| c.replacen("CHST0000", "CHST????", 1))
+                .collect()
+        };
+        if let Some(c) = at("chest_deflection", &["DSX"]).map(chest_any) {
             let g = self.fixed("chest deflection", "", &c, &[Quantity::Length])?;
             input.chest_deflection = Some(g);
         }
@@ -359,11 +374,22 @@ impl Picker<'_> {
                 .tibia
                 .push(self.fixed("tibia", &part(sensor), &c, &q)?);
         }
-        let av = at("head", &["AVX", "AVY", "AVZ"]).unwrap_or_default();
         let indexed = |c: &String| match (self.source, IsoPattern::parse(c)) {
             (ChannelSource::IsoMme(test), Ok(p)) => test.select(&p).is_ok(),
             _ => false,
         };
+        // The Hybrid III knee sliders, when the test has them (the export does not).
+        if d.type_code == HYBRID_III_50M.type_code {
+            for (loc, side) in [("KNSLLE00", "left"), ("KNSLRI00", "right")] {
+                let c = [code(loc, "DSX")];
+                if indexed(&c[0]) {
+                    input
+                        .knee
+                        .push(self.fixed("knee slider", side, &c, &[Quantity::Length])?);
+                }
+            }
+        }
+        let av = at("head", &["AVX", "AVY", "AVZ"]).unwrap_or_default();
         let has_av = !av.is_empty() && av.iter().all(indexed);
         if has_av {
             let q = [Quantity::AngularVelocity; 3];
