@@ -3,6 +3,7 @@
 //! dummy's standard set; rated by one protocol (`--protocol`, default FMVSS
 //! 208); one row per test as a table, JSON or CSV.
 
+mod dummy;
 mod output;
 mod select;
 
@@ -21,10 +22,10 @@ pub struct Args {
     /// ISO-MME: take the dummy's standard channels (head, neck, chest,
     /// deflection, femurs, tibia cells; head angular velocity when present).
     #[arg(long, value_enum)]
-    dummy: Option<select::DummyArg>,
+    dummy: Option<dummy::DummyArg>,
     /// Seat of the dummy in the ISO code (default: any; an error when a test holds several).
     #[arg(long, value_enum, requires = "dummy")]
-    position: Option<select::PositionArg>,
+    position: Option<dummy::PositionArg>,
     /// Head acceleration: columns, ISO codes or patterns (`?` any character), filtered one by one, then the resultant.
     #[arg(long, value_delimiter = ',', value_name = "CH[,CH,CH]")]
     head_accel: Vec<String>,
