@@ -137,7 +137,7 @@ fn criteria_csv_is_the_same_at_every_verbosity() {
     ];
     let plain = injury_sim(&args);
     assert!(plain.status.success(), "{}", text(&plain.stderr));
-    assert!(text(&plain.stdout).starts_with("criterion,value,unit,"));
+    assert!(text(&plain.stdout).starts_with("test,HIC15,"));
     for flag in ["-q", "-v"] {
         let o = injury_sim(&[&args[..], &[flag]].concat());
         assert!(o.status.success(), "{flag}");

@@ -91,10 +91,13 @@ fn head_drop_hic_matches_half_sine_closed_form() {
         String::from_utf8_lossy(&out.stderr)
     );
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let hic = json["hic36"].as_f64().unwrap();
+    let json = &json[0];
+    let hic = json["HIC36"].as_f64().unwrap();
     let (v, w) = ((2.0 * 9.81 * 0.376_f64).sqrt(), (2.5e6 / 4.54_f64).sqrt());
     let exact = 0.4146 * std::f64::consts::PI * (v / 9.81).powf(2.5) * w.powf(1.5);
     // 10 kHz samples on a 4.2 ms pulse: the window ends fall on samples (≈ 0.1 %).
     assert!((hic / exact - 1.0).abs() < 3e-3, "HIC {hic} vs {exact}");
-    assert!((json["hic36_t2"].as_f64().unwrap() - json["hic36_t1"].as_f64().unwrap()) < 4.3e-3);
+    assert!(
+        (json["HIC36 t2 (s)"].as_f64().unwrap() - json["HIC36 t1 (s)"].as_f64().unwrap()) < 4.3e-3
+    );
 }

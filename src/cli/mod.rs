@@ -30,7 +30,7 @@ pub struct Cli {
 enum Command {
     /// Run a case file and write its channels.
     Run(run::Args),
-    /// Compute injury criteria from a CSV of channels (simulated or measured).
+    /// Compute injury criteria from CSV channel files or ISO-MME tests (simulated or measured).
     Criteria(criteria::Args),
     /// Three-wheeler front striking the standing 50th pedestrian; writes reports/<case>/.
     Pedestrian(pedestrian::Args),

@@ -58,6 +58,8 @@ impl CriteriaReport {
                 Fmvss208 => checked("HIC36", h.hic36.value, "", 1000.0, "FMVSS 208 S6.2(a)"),
                 _ => info("HIC36", h.hic36.value, ""),
             });
+            rows.push(info("HIC36 t1", h.hic36.t1, "s"));
+            rows.push(info("HIC36 t2", h.hic36.t2, "s"));
             let clip = h.clip3ms.value;
             rows.push(match protocol {
                 EuroNcapFrontal => {

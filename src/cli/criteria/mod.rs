@@ -20,7 +20,7 @@ pub struct Args {
     #[arg(required = true, value_name = "FILE")]
     files: Vec<PathBuf>,
     /// ISO-MME: take the dummy's standard channels (head, neck, chest,
-    /// deflection, femurs, tibia cells; head angular velocity when present).
+    /// deflection, femurs, tibia cells; knee sliders and head angular velocity when present).
     #[arg(long, value_enum)]
     dummy: Option<dummy::DummyArg>,
     /// Seat of the dummy in the ISO code (default: any; an error when a test holds several).
