@@ -17,6 +17,8 @@ pub struct Dummy {
     pub placement: [char; 2],
     /// Sensor names all present in a case that carries this dummy.
     pub marks: &'static [&'static str],
+    /// Every sensor of the dummy that has an ISO location.
+    pub sensors: &'static [&'static str],
 }
 
 /// The Hybrid III 50th male of `dummies/hybrid3_50m.toml`, told apart by its
@@ -27,6 +29,19 @@ pub const HYBRID_III_50M: Dummy = Dummy {
     type_code: "H3",
     placement: ['1', '0'],
     marks: &["neck_upper", "femur_left", "femur_right"],
+    sensors: &[
+        "head",
+        "neck_upper",
+        "chest",
+        "chest_deflection",
+        "pelvis",
+        "femur_left",
+        "femur_right",
+        "tibia_upper_left",
+        "tibia_upper_right",
+        "tibia_lower_left",
+        "tibia_lower_right",
+    ],
 };
 
 /// The 50th-percentile male pedestrian of `dummies/pedestrian_50m.toml`, told
@@ -38,6 +53,17 @@ pub const PEDESTRIAN_50M: Dummy = Dummy {
     type_code: "VH",
     placement: ['D', '0'],
     marks: &["knee_left", "knee_right", "femur_left", "femur_right"],
+    sensors: &[
+        "head",
+        "head_cg",
+        "pelvis_cg",
+        "femur_left",
+        "femur_right",
+        "tibia_upper_left",
+        "tibia_upper_right",
+        "tibia_lower_left",
+        "tibia_lower_right",
+    ],
 };
 
 /// Sensor name (the naming scheme every dummy shares) → ISO/TS 13499 main
@@ -66,6 +92,15 @@ impl Dummy {
         [&HYBRID_III_50M, &PEDESTRIAN_50M]
             .into_iter()
             .find(|d| d.marks.iter().all(|m| names.contains(m)))
+    }
+
+    /// The ISO location of the dummy's sensor `name`; none when the dummy
+    /// has no such sensor.
+    pub fn location(&self, name: &str) -> Option<&'static str> {
+        self.sensors
+            .contains(&name)
+            .then(|| location(name))
+            .flatten()
     }
 }
 
