@@ -11,6 +11,7 @@ mod tree;
 use crate::contact::set::ContactModel;
 use crate::dynamics::{Model, State};
 use crate::model::{CaseFile, ModelError};
+use crate::motion::cab::CabMotion;
 use crate::motion::{KinematicBody, Pulse, VelocityProfile};
 use crate::restraint::BeltModel;
 use crate::sensors::Sensor;
@@ -55,7 +56,23 @@ pub fn assemble(case: &CaseFile) -> Result<System, ModelError> {
     crate::dynamics::kinematics::forward(&model, &initial, &mut at_start);
     let belts = belts::build(case, &model, &at_start.pose)?;
     let sensors = zeroed_gauges(&at_start, &sensors::build(case, &model, &contact, &belts)?);
-    let pulse = case.pulse.as_ref().map(pulse);
+    let pulse = match (&case.pulse, &case.vehicle_motion) {
+        (Some(_), Some(m)) => {
+            return Err(ModelError::invalid(
+                &m.file,
+                "vehicle_motion",
+                m.file.display().to_string(),
+                "a case takes a [pulse] or a [vehicle_motion], not both",
+            ))
+        }
+        (Some(p), None) => Some(pulse(p)),
+        (None, Some(m)) => {
+            let cab = CabMotion::read(&m.file, m.start, run.gravity)?;
+            cab.covers(run.end_time)?;
+            Some(Pulse::Cab(std::sync::Arc::new(cab)))
+        }
+        (None, None) => None,
+    };
     Ok(System {
         model,
         initial,

@@ -38,6 +38,9 @@ pub const TIME_STEP: f64 = 2.5e-6;
 /// What the case files say of their time step (the convergence study).
 pub const TIME_STEP_NOTE: &str =
     "converged: every criterion within 1 % of 1.25e-6 s; unbelted driver and centre passenger start-sensitive (cases/studies/convergence_occupant.toml)";
+/// Longest run on a recorded vehicle motion, s (a lift, the shield strike
+/// and a roll onto the side take 1-2 s).
+pub const MAX_MOTION_DURATION_S: f64 = 5.0;
 /// A measured pulse may differ from `--speed` by this fraction of Δv.
 pub const SPEED_TOLERANCE: f64 = 0.05;
 /// A data file every occupant case includes, relative to the data root (the
@@ -175,6 +178,10 @@ pub enum CrashPulse {
         source: PathBuf,
         rows: Vec<[f64; 2]>,
     },
+    /// The vehicle's recorded 6-DOF motion (`motion.csv` of `injury-sim
+    /// manoeuvre`) moving the cab, from motion time `start_s` (None: the
+    /// file's first time) on.
+    Motion { file: PathBuf, start_s: Option<f64> },
 }
 
 impl CrashPulse {
@@ -224,6 +231,7 @@ impl CrashPulse {
                 .windows(2)
                 .map(|w| 0.5 * (w[0][1] + w[1][1]) * (w[1][0] - w[0][0]))
                 .sum::<f64>(),
+            CrashPulse::Motion { .. } => 0.0,
         }
     }
 }
@@ -264,7 +272,8 @@ impl OccupantCase {
     pub fn check(&self) -> Result<(), String> {
         super::check_time_step(self.time_step_s)?;
         let s = self.speed_kmh;
-        if !(s.is_finite() && s > 0.0 && s <= MAX_SPEED_KMH) {
+        let motion = matches!(self.pulse, CrashPulse::Motion { .. });
+        if !motion && !(s.is_finite() && s > 0.0 && s <= MAX_SPEED_KMH) {
             return Err(format!(
                 "--speed {s}: must be above 0 and at most {MAX_SPEED_KMH} km/h (the three-wheeler's top speed is 55 km/h)"
             ));
@@ -288,10 +297,14 @@ impl OccupantCase {
                     ));
                 }
             }
+            CrashPulse::Motion { .. } => {}
         }
         let d = self.duration_s;
-        if !(d.is_finite() && d > 0.0 && d <= 1.0) {
-            return Err(format!("--duration {d}: must be above 0 and at most 1 s"));
+        let longest = if motion { MAX_MOTION_DURATION_S } else { 1.0 };
+        if !(d.is_finite() && d > 0.0 && d <= longest) {
+            return Err(format!(
+                "--duration {d}: must be above 0 and at most {longest} s"
+            ));
         }
         for p in &self.padding {
             p.check(&SURFACES)?;
@@ -302,6 +315,21 @@ impl OccupantCase {
     /// Report folder and case name, e.g. `occupant_driver_lap_shoulder_30`;
     /// variants of the standard cases add what differs.
     pub fn name(&self) -> String {
+        if let CrashPulse::Motion { file, start_s } = &self.pulse {
+            let mut n = format!(
+                "occupant_{}_{}_motion",
+                self.seat.file_name(),
+                self.belt.arg().replace('-', "_")
+            );
+            if let Some(run) = file.parent().and_then(|d| d.file_name()) {
+                let _ = write!(n, "_{}", run.to_string_lossy());
+            }
+            if let Some(t) = start_s {
+                let _ = write!(n, "_from{t}s");
+            }
+            let _ = write!(n, "_{}s", self.duration_s);
+            return n;
+        }
         let mut n = format!(
             "occupant_{}_{}_{}",
             self.seat.file_name(),
@@ -314,6 +342,7 @@ impl OccupantCase {
             }
             CrashPulse::HalfSine { .. } => {}
             CrashPulse::Measured { .. } => n.push_str("_measured_pulse"),
+            CrashPulse::Motion { .. } => {}
         }
         if self.duration_s != DEFAULT_DURATION_S {
             let _ = write!(n, "_{}s", self.duration_s);
@@ -341,17 +370,35 @@ impl OccupantCase {
         files
     }
 
+    /// The case with a recorded motion's file named from the folder `dir`
+    /// that will hold its case.toml (other cases unchanged).
+    pub fn seen_from(&self, dir: &Path) -> Result<OccupantCase, String> {
+        let mut case = self.clone();
+        if let CrashPulse::Motion { file, .. } = &mut case.pulse {
+            *file = PathBuf::from(super::run::include_path(file, dir)?);
+        }
+        Ok(case)
+    }
+
     /// The case file. `root` is the data root (the folder holding `cases/`
     /// and `vehicle_geometry/`) as the case file will see it.
     pub fn to_toml(&self, root: &str) -> String {
         let v = self.speed_kmh / 3.6;
         let mut t = String::new();
+        let what = match &self.pulse {
+            CrashPulse::Motion { .. } => {
+                "Occupant in the three-wheeler's cab on a recorded manoeuvre".into()
+            }
+            _ => format!(
+                "Occupant rigid-wall impact: three-wheeler at {} km/h",
+                self.speed_kmh
+            ),
+        };
         let _ = writeln!(
             t,
-            "# Occupant rigid-wall impact: three-wheeler at {} km/h, Hybrid III 50th in the\n\
+            "# {what}, Hybrid III 50th in the\n\
              # {} seat, belt: {} (Mukherjee, Mohan & Gawade 2007). Written by `injury-sim occupant`\n\
              # (src/cases/occupant.rs); `injury-sim run` on this file gives the same result.\n",
-            self.speed_kmh,
             self.seat.arg(),
             self.belt.arg()
         );
@@ -387,6 +434,16 @@ impl OccupantCase {
                     let _ = writeln!(t, "  [{time:?}, {a:?}, 0.0, 0.0],");
                 }
                 t.push_str("]\n");
+            }
+            CrashPulse::Motion { file, start_s } => {
+                let _ = writeln!(
+                    t,
+                    "[vehicle_motion]  # the cab follows the vehicle's recorded 6-DOF motion (frame V)\nfile = {:?}",
+                    file.to_string_lossy()
+                );
+                if let Some(s) = start_s {
+                    let _ = writeln!(t, "start = {s:?}");
+                }
             }
         }
         for p in &self.padding {

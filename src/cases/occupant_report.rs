@@ -263,7 +263,8 @@ fn facts(case: &OccupantCase) -> Vec<(String, String)> {
 /// report.html. A run that fails part-way still writes the channels it
 /// computed.
 pub fn run_and_report(case: &OccupantCase, root: &Path, out: &Path) -> Result<Report, String> {
-    let mut recorded = run_case(&case.to_toml(&include_path(root, out)?), out)?;
+    let toml = case.seen_from(out)?.to_toml(&include_path(root, out)?);
+    let mut recorded = run_case(&toml, out)?;
     recorded.channel_info.place('1', case.seat.iso_position());
     let results = evaluate(&recorded.channels)?;
     let rows: Vec<SummaryRow> = results.rows.clone();

@@ -8,10 +8,12 @@ use super::data_root::data_root;
 use clap::{Args as ClapArgs, ValueEnum};
 use injury_sim::report::{format_table, SummaryRow};
 use injury_sim::vehicle::body::orientation;
+use injury_sim::vehicle::body::State;
 use injury_sim::vehicle::body_contact::BodyContactData;
 use injury_sim::vehicle::calibrate::{calibrate, sensitivity, write_calibration};
 use injury_sim::vehicle::data::{TriggerMode, Wheel};
 use injury_sim::vehicle::impact::{SideImpact, DEFAULT_START_S};
+use injury_sim::vehicle::motion_file::{write_motion, write_state};
 use injury_sim::vehicle::report::{refined, write_run, write_search, write_table};
 use injury_sim::vehicle::road::{PotholeSpec, Road, Side};
 use injury_sim::vehicle::run::Run;
@@ -95,6 +97,11 @@ pub struct Args {
     /// Output folder (default: reports/manoeuvre/<run>).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Also write the vehicle state at the first wheel lift (`lift`) or at
+    /// the recorded sample nearest a time T (s) as state.toml, initial
+    /// conditions for an occupant case on motion.csv.
+    #[arg(long, value_name = "lift|T")]
+    state_at: Option<String>,
 }
 
 /// The positional choice of `injury-sim manoeuvre`.
@@ -321,9 +328,53 @@ pub fn execute(args: Args) -> Result<(), String> {
     let rows = summary(&scenario, &run, speed, inputs, found.as_ref().map(|f| &f.0));
     let title = format!("{} {}p {:.2} m/s", manoeuvre.name(), p, speed);
     write_run(&out, &title, &run, &rows).map_err(|e| e.to_string())?;
+    let cg_in_v = nalgebra::Vector3::new(
+        scenario.vehicle.cg_to_rear_m,
+        0.0,
+        scenario.vehicle.cg_height_m,
+    );
+    write_motion(&out, &run, &cg_in_v).map_err(|e| e.to_string())?;
+    if let Some(at) = &args.state_at {
+        let (what, t, y) = state_at(at, &run)?;
+        write_state(&out.join("state.toml"), &what, t, &y, &cg_in_v).map_err(|e| e.to_string())?;
+    }
     print!("{}", format_table(&rows));
     log::info!("report: {}", out.display());
     Ok(())
+}
+
+/// The instant `--state-at` names: its description, time and state.
+fn state_at(at: &str, run: &Run) -> Result<(String, f64, State), String> {
+    if at == "lift" {
+        let l = run
+            .lift
+            .as_ref()
+            .ok_or("--state-at lift: no wheel lifted in this run")?;
+        return Ok((
+            format!("the {} wheel's lift", l.wheel.name()),
+            l.time_s,
+            l.state,
+        ));
+    }
+    let t: f64 = at
+        .parse()
+        .ok()
+        .filter(|t: &f64| t.is_finite())
+        .ok_or_else(|| format!("--state-at {at}: give `lift` or a time in s"))?;
+    let s = run
+        .samples
+        .iter()
+        .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+        .filter(|s| (s.t - t).abs() <= 0.5 * (run.end_s - run.samples[0].t))
+        .filter(|_| t >= run.samples[0].t && t <= run.end_s)
+        .ok_or_else(|| {
+            format!(
+                "--state-at {at}: the run covers {} to {} s",
+                run.samples.first().map_or(0.0, |s| s.t),
+                run.end_s
+            )
+        })?;
+    Ok((format!("the sample nearest {t} s"), s.t, s.state))
 }
 
 fn summary(

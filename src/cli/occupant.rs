@@ -17,8 +17,12 @@ use std::path::PathBuf;
 #[derive(ClapArgs, Debug)]
 pub struct Args {
     /// Impact speed into the rigid wall, km/h.
-    #[arg(long, allow_hyphen_values = true)]
-    speed: f64,
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        required_unless_present = "vehicle_motion"
+    )]
+    speed: Option<f64>,
     /// Where the dummy sits.
     #[arg(long, value_enum)]
     seat: SeatArg,
@@ -31,6 +35,18 @@ pub struct Args {
     /// Measured vehicle pulse instead: CSV of time (s) and x acceleration, e.g. header `time (s),ax (g)`.
     #[arg(long)]
     pulse: Option<PathBuf>,
+    /// The vehicle's recorded 6-DOF motion (motion.csv of `injury-sim
+    /// manoeuvre`) moves the cab instead of a crash pulse.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["pulse", "pulse_duration", "speed"])]
+    vehicle_motion: Option<PathBuf>,
+    /// Motion time at the run's start, s (default: the motion's first time).
+    #[arg(
+        long,
+        value_name = "S",
+        requires = "vehicle_motion",
+        allow_hyphen_values = true
+    )]
+    motion_start: Option<f64>,
     /// Simulated time, s.
     #[arg(long, default_value_t = DEFAULT_DURATION_S, allow_hyphen_values = true)]
     duration: f64,
@@ -94,12 +110,16 @@ impl From<BeltArg> for Belt {
 /// Runs the case and writes the report.
 pub fn execute(args: Args) -> Result<(), String> {
     let case = OccupantCase {
-        speed_kmh: args.speed,
+        speed_kmh: args.speed.unwrap_or(0.0),
         seat: args.seat.into(),
         belt: args.belt.into(),
-        pulse: match &args.pulse {
-            Some(file) => CrashPulse::read_csv(file)?,
-            None => CrashPulse::HalfSine {
+        pulse: match (&args.vehicle_motion, &args.pulse) {
+            (Some(file), _) => CrashPulse::Motion {
+                file: std::path::absolute(file).map_err(|e| format!("{}: {e}", file.display()))?,
+                start_s: args.motion_start,
+            },
+            (None, Some(file)) => CrashPulse::read_csv(file)?,
+            (None, None) => CrashPulse::HalfSine {
                 duration_s: args.pulse_duration,
             },
         },

@@ -19,6 +19,9 @@ pub enum ModelError {
         value: String,
         reason: String,
     },
+    /// A recorded vehicle motion that cannot drive the case.
+    #[error(transparent)]
+    Motion(#[from] crate::motion::cab::MotionError),
 }
 
 impl ModelError {

@@ -81,6 +81,9 @@ fn tag_file(case: &mut CaseFile, path: &Path) {
     if let Some(s) = case.simulation.as_mut() {
         s.file = f();
     }
+    if let (Some(m), Some(dir)) = (case.vehicle_motion.as_mut(), path.parent()) {
+        m.file = dir.join(&m.file);
+    }
     case.characteristics.iter_mut().for_each(|x| x.file = f());
     case.bodies.iter_mut().for_each(|x| x.file = f());
     case.joints.iter_mut().for_each(|x| x.file = f());
@@ -110,6 +113,9 @@ fn merge(into: &mut CaseFile, later: CaseFile) -> Result<(), ModelError> {
     }
     if later.pulse.is_some() {
         into.pulse = later.pulse;
+    }
+    if later.vehicle_motion.is_some() {
+        into.vehicle_motion = later.vehicle_motion;
     }
     into.characteristics.extend(later.characteristics);
     into.bodies.extend(later.bodies);

@@ -20,6 +20,8 @@ pub struct CaseFile {
     pub simulation: Option<Simulation>,
     /// Vehicle crash pulse applied as an inertial field (occupant cases).
     pub pulse: Option<Pulse>,
+    /// A recorded 6-DOF vehicle motion driving the cab (instead of `[pulse]`).
+    pub vehicle_motion: Option<VehicleMotion>,
     #[serde(default, rename = "characteristic")]
     pub characteristics: Vec<Characteristic>,
     #[serde(default, rename = "body")]
@@ -40,6 +42,17 @@ pub struct CaseFile {
     #[serde(default, rename = "override")]
     #[schemars(schema_with = "super::schema::overrides")]
     pub overrides: toml::Table,
+}
+
+/// A recorded vehicle motion (`motion.csv` of `injury-sim manoeuvre`)
+/// that moves the cab frame the case is written in.
+#[derive(Debug, Clone, Deserialize, Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleMotion {
+    /// The motion file, relative to this file.
+    pub file: PathBuf,
+    /// Motion time at the run's t = 0, s (default: the file's first time).
+    pub start: Option<f64>,
 }
 
 /// Run control.

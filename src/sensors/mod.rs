@@ -5,8 +5,9 @@
 
 use crate::dynamics::joint::quat;
 use crate::dynamics::model::BodyId;
-use crate::dynamics::spatial::{bottom, point_acceleration, top};
+use crate::dynamics::spatial::{bottom, point_acceleration, point_velocity, top};
 use crate::dynamics::{Data, JointType, Model, State};
+use crate::motion::cab::CabSample;
 use crate::restraint::BeltState;
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -74,6 +75,8 @@ pub struct Readout<'a> {
     /// Gravity (accelerometers report acceleration relative to an inertial
     /// frame, excluding gravity).
     pub gravity: Vector3<f64>,
+    /// The cab's motion when a recorded vehicle motion drives the case.
+    pub cab: Option<CabSample>,
 }
 
 /// A named sensor.
@@ -164,7 +167,16 @@ impl Sensor {
                 // data.acc is proper acceleration (field removed); adding
                 // gravity back gives the kinematic acceleration in the
                 // inertial frame, also in vehicle-frame cases.
-                let a = point_acceleration(&data.vel[*body], &data.acc[*body], &p) + gravity;
+                let a = point_acceleration(&data.vel[*body], &data.acc[*body], &p);
+                let a = match &r.cab {
+                    // A turning cab: gravity as the cab sees it, and the
+                    // point's transport acceleration.
+                    Some(c) => {
+                        let u = point_velocity(&data.vel[*body], &p);
+                        a + c.gravity(gravity) + c.transport(&p, &u)
+                    }
+                    None => a + gravity,
+                };
                 out.extend(sae(pose.rotation.inverse() * a));
             }
             SensorKind::LoadCell { joint, on, point } => {

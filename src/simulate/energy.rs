@@ -62,6 +62,7 @@ impl Energy {
             belts,
             joint_power,
             field,
+            frame_power,
         } = forces;
         let model = &system.model;
         let g = &system.run.gravity;
@@ -91,7 +92,7 @@ impl Energy {
         }
         self.pending = (
             -(contact.dissipative_power + joint_power) * dt,
-            (contact.external_power + pulse_power) * dt,
+            (contact.external_power + pulse_power + frame_power) * dt,
         );
     }
 

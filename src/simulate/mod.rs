@@ -15,6 +15,7 @@ pub use settle::{Settled, REST_ACCELERATION};
 use crate::assemble::System;
 use crate::contact::set::TooDeep;
 use crate::dynamics::{integrate, kinematics, Data, State};
+use crate::motion::Pulse;
 use crate::sensors::Readout;
 use nalgebra::Vector3;
 use settle::SettleError;
@@ -112,6 +113,10 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
                 pair_force: &stepper.contact.pair_force,
                 belts: &stepper.belts,
                 gravity: settings.gravity,
+                cab: match &system.pulse {
+                    Some(Pulse::Cab(c)) => Some(c.at(t)),
+                    _ => None,
+                },
             };
             for s in sensors {
                 s.read(&readout, &mut row);

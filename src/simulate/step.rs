@@ -6,6 +6,7 @@ use super::frames::{place_kinematic, Frames, KinematicFrames};
 use crate::assemble::System;
 use crate::contact::set::{ContactState, ContactTotals, TooDeep};
 use crate::dynamics::{aba, kinematics, resistance, Data, State};
+use crate::motion::{frame, Pulse};
 use crate::restraint::{self, BeltState, BeltTotals};
 use nalgebra::Vector3;
 
@@ -27,6 +28,8 @@ pub struct Totals {
     pub joint_power: f64,
     /// The uniform field on every body: gravity minus the vehicle's acceleration.
     pub field: Vector3<f64>,
+    /// Power of a rotating cab's inertial loads beyond the uniform field, W.
+    pub frame_power: f64,
 }
 
 impl Stepper {
@@ -74,6 +77,7 @@ impl Stepper {
             .apply(&frames, &mut self.contact, &mut data.f_ext)?;
         let pulse = match (&system.pulse, held) {
             (Some(p), false) => p.acceleration(t),
+            (Some(p), true) => p.held(),
             _ => Vector3::zeros(),
         };
         let belts = restraint::apply(
@@ -85,6 +89,10 @@ impl Stepper {
             dt,
             &mut data.f_ext,
         );
+        let frame_power = match (&system.pulse, held) {
+            (Some(Pulse::Cab(c)), false) => frame::apply(model, data, &c.at(t)),
+            _ => 0.0,
+        };
         data.implicit_inertia.fill(0.0);
         let explicit_power =
             resistance::apply(model, state, dt, &mut data.tau, &mut data.implicit_inertia);
@@ -97,6 +105,7 @@ impl Stepper {
             belts,
             joint_power,
             field,
+            frame_power,
         })
     }
 }

@@ -15,6 +15,7 @@ pub mod controller;
 pub mod data;
 pub mod error;
 pub mod impact;
+pub mod motion_file;
 pub mod outcome;
 pub mod report;
 pub mod road;

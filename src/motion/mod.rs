@@ -1,7 +1,13 @@
 //! Prescribed motion: kinematic bodies on a velocity profile (the vehicle in
-//! pedestrian cases) and the crash pulse of vehicle-frame cases.
+//! pedestrian cases), the crash pulse of vehicle-frame cases and a recorded
+//! 6-DOF vehicle motion driving the cab (`cab`, `frame`).
 
+pub mod cab;
+pub mod frame;
+
+use cab::CabMotion;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use std::sync::Arc;
 
 /// Velocity of a kinematic body over time.
 #[derive(Debug, Clone)]
@@ -89,6 +95,9 @@ pub enum Pulse {
     },
     /// Rows [t, ax, ay, az], zero outside.
     Table(Vec<[f64; 4]>),
+    /// A recorded vehicle motion: the uniform part of the cab's field (the
+    /// rotation's own loads are [`frame::apply`]).
+    Cab(Arc<CabMotion>),
 }
 
 impl Pulse {
@@ -105,6 +114,20 @@ impl Pulse {
             Pulse::Table(rows) if t >= rows[0][0] && t <= rows[rows.len() - 1][0] => {
                 let a = interpolate(rows, t);
                 Vector3::new(a[0], a[1], a[2])
+            }
+            Pulse::Cab(c) => c.pulse(&c.at(t)),
+            _ => Vector3::zeros(),
+        }
+    }
+
+    /// The acceleration while the vehicle is held still at its t = 0 pose
+    /// (the settling phase): zero, except the change of gravity of a cab
+    /// that starts tilted.
+    pub fn held(&self) -> Vector3<f64> {
+        match self {
+            Pulse::Cab(c) => {
+                let s = c.at(0.0);
+                c.gravity - s.gravity(&c.gravity)
             }
             _ => Vector3::zeros(),
         }
