@@ -41,6 +41,10 @@ pub const TIME_STEP_NOTE: &str =
 /// Longest run on a recorded vehicle motion, s (a lift, the shield strike
 /// and a roll onto the side take 1-2 s).
 pub const MAX_MOTION_DURATION_S: f64 = 5.0;
+/// The settling of a case on a recorded motion: a cab held tilted (a run
+/// started at the lift, 8.5° of roll) lets the passengers' forearms creep
+/// for longer (3.6 s to rest at 8.5°, against 0.64 s level).
+pub const MOTION_SETTLE_LINE: &str = "settle = { max_time = 5.0 }  # at rest on the seat before t = 0, the cab held still at the motion's first pose (tilted: slower)";
 /// A measured pulse may differ from `--speed` by this fraction of Δv.
 pub const SPEED_TOLERANCE: f64 = 0.05;
 /// A data file every occupant case includes, relative to the data root (the
@@ -413,7 +417,10 @@ impl OccupantCase {
             "[simulation]\nend_time = {:?}\ntime_step = {:?}  # {TIME_STEP_NOTE}\n{}\n",
             self.duration_s,
             self.time_step_s,
-            super::SETTLE_LINE
+            match self.pulse {
+                CrashPulse::Motion { .. } => MOTION_SETTLE_LINE,
+                _ => super::SETTLE_LINE,
+            }
         );
         match &self.pulse {
             CrashPulse::HalfSine { duration_s } => {

@@ -5,7 +5,8 @@
 //! report.html.
 
 use crate::cases::case_report::{padding_text, write_case_report, CaseReport, Chart};
-use crate::cases::occupant::OccupantCase;
+use crate::cases::occupant::{CrashPulse, OccupantCase};
+use crate::cases::occupant_motion;
 use crate::cases::occupant_results::{evaluate, femur_corridor_kn, Results};
 use crate::cases::plots::{head_plots, sides, times};
 use crate::cases::run::{include_path, run_case};
@@ -246,7 +247,17 @@ fn facts(case: &OccupantCase) -> Vec<(String, String)> {
             "Hybrid III 50th male occupant of the three-wheeler in a frontal rigid-wall impact"
                 .into(),
         ),
-        ("impact speed".into(), format!("{} km/h", case.speed_kmh)),
+        match &case.pulse {
+            CrashPulse::Motion { file, start_s } => (
+                "vehicle motion".into(),
+                format!(
+                    "{} from {} s",
+                    file.display(),
+                    start_s.map_or("its start".into(), |t| t.to_string())
+                ),
+            ),
+            _ => ("impact speed".into(), format!("{} km/h", case.speed_kmh)),
+        },
         ("seat".into(), format!("{:?}", case.seat).to_lowercase()),
         ("belt".into(), format!("{:?}", case.belt).to_lowercase()),
         (
@@ -263,13 +274,32 @@ fn facts(case: &OccupantCase) -> Vec<(String, String)> {
 /// report.html. A run that fails part-way still writes the channels it
 /// computed.
 pub fn run_and_report(case: &OccupantCase, root: &Path, out: &Path) -> Result<Report, String> {
-    let toml = case.seen_from(out)?.to_toml(&include_path(root, out)?);
-    let mut recorded = run_case(&toml, out)?;
+    let seen = case.seen_from(out)?;
+    let mut recorded = run_case(&seen.to_toml(&include_path(root, out)?), out)?;
     recorded.channel_info.place('1', case.seat.iso_position());
     let results = evaluate(&recorded.channels)?;
-    let rows: Vec<SummaryRow> = results.rows.clone();
+    let mut rows: Vec<SummaryRow> = results.rows.clone();
+    let mut key = events(&results);
+    let mut charts = charts(&case.name(), &results, &recorded.belt_segments);
+    if let CrashPulse::Motion { file, start_s } = &seen.pulse {
+        let cab = occupant_motion::motion(out, file, *start_s)?;
+        let contacts = occupant_motion::head_contacts(&recorded.channels, &cab);
+        let mut n = SummaryRow::new("head contacts", contacts.len() as f64, "");
+        n.t1_s = contacts.first().map(|c| c.1);
+        n.note = "separate contacts of the head with the seat's head zones (grab rail, roof frame, rails), first at t1".into();
+        rows.push(n);
+        let mut peak = SummaryRow::new(
+            "peak head excursion",
+            occupant_motion::peak_head_excursion(&recorded.channels) * 1000.0,
+            "mm",
+        );
+        peak.note = "largest head CG travel in the cab from its start, any direction".into();
+        rows.push(peak);
+        key.extend(contacts);
+        key.sort_by(|a, b| a.1.total_cmp(&b.1));
+        charts.insert(0, occupant_motion::chart(&recorded.channels, &cab));
+    }
     report::write_summary_csv(&out.join("summary.csv"), &rows).map_err(|e| e.to_string())?;
-    let key = events(&results);
     report::write_events_csv(&out.join("events.csv"), &key).map_err(|e| e.to_string())?;
     write_case_report(
         out,
@@ -277,7 +307,7 @@ pub fn run_and_report(case: &OccupantCase, root: &Path, out: &Path) -> Result<Re
             title: format!("{} (vehicle frame)", case.name()),
             facts: facts(case),
             rows: &rows,
-            charts: charts(&case.name(), &results, &recorded.belt_segments),
+            charts,
             recorded: &recorded,
             events: key,
         },
