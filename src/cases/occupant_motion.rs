@@ -63,7 +63,7 @@ pub fn chart(c: &Channels, cab: &CabMotion) -> Chart {
             Plot::new(
                 "vehicle roll angle (ZYX)",
                 "time (s)",
-                "roll (deg, right side down negative)",
+                "roll (deg, left side down negative)",
             )
             .series("roll", &t, &roll),
             head,
