@@ -365,7 +365,6 @@ fn state_at(at: &str, run: &Run) -> Result<(String, f64, State), String> {
         .samples
         .iter()
         .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
-        .filter(|s| (s.t - t).abs() <= 0.5 * (run.end_s - run.samples[0].t))
         .filter(|_| t >= run.samples[0].t && t <= run.end_s)
         .ok_or_else(|| {
             format!(
