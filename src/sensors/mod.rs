@@ -6,9 +6,10 @@
 
 use crate::dynamics::joint::quat;
 use crate::dynamics::model::BodyId;
-use crate::dynamics::spatial::{bottom, point_acceleration, top};
+use crate::dynamics::spatial::{bottom, point_acceleration, point_velocity, top};
 use crate::dynamics::{Data, JointType, Model, State};
 use crate::motion::{KinematicBody, Pulse};
+use crate::motion::cab::CabSample;
 use crate::restraint::BeltState;
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -97,6 +98,8 @@ pub struct Readout<'a> {
     /// Gravity (accelerometers report acceleration relative to an inertial
     /// frame, excluding gravity).
     pub gravity: Vector3<f64>,
+    /// The cab's motion when a recorded vehicle motion drives the case.
+    pub cab: Option<CabSample>,
 }
 
 /// A named sensor.
@@ -218,16 +221,31 @@ impl Sensor {
                 // data.acc is proper acceleration (field removed); adding
                 // gravity back gives the kinematic acceleration in the
                 // inertial frame, also in vehicle-frame cases.
-                let a = point_acceleration(&data.vel[*body], &data.acc[*body], &p) + gravity;
+                let a = point_acceleration(&data.vel[*body], &data.acc[*body], &p);
+                let a = match &r.cab {
+                    // A turning cab: gravity as the cab sees it, and the
+                    // point's transport acceleration.
+                    Some(c) => {
+                        let u = point_velocity(&data.vel[*body], &p);
+                        a + c.gravity(gravity) + c.transport(&p, &u)
+                    }
+                    None => a + gravity,
+                };
                 out.extend(sae_with_resultant(pose.rotation.inverse() * a));
             }
             SensorKind::AngularRate { body } => {
                 // World-axis spatial vectors: the angular parts are ω and
-                // ω̇; in body axes ω̇ stays R⁻¹ω̇ (ω × ω = 0). The field of
-                // a vehicle-frame case translates only, so no angular part.
+                // ω̇ relative to the case's frame; in body axes ω̇ stays
+                // R⁻¹ω̇ (ω × ω = 0). A turning cab adds its own rotation:
+                // ω + Ω and ω̇ + Ω̇ + Ω × ω (cab axes are the case's axes).
                 let inv = data.pose[*body].rotation.inverse();
-                out.extend(sae_with_resultant(inv * top(&data.vel[*body])));
-                out.extend(sae_with_resultant(inv * top(&data.acc[*body])));
+                let (w, dw) = (top(&data.vel[*body]), top(&data.acc[*body]));
+                let (w, dw) = match &r.cab {
+                    Some(c) => (w + c.omega, dw + c.omega_dot + c.omega.cross(&w)),
+                    None => (w, dw),
+                };
+                out.extend(sae_with_resultant(inv * w));
+                out.extend(sae_with_resultant(inv * dw));
             }
             SensorKind::LoadCell { joint, on, point } => {
                 let pose = &data.pose[*joint];
@@ -279,7 +297,12 @@ impl Sensor {
                 let (a, dv) = p
                     .as_ref()
                     .map_or((Vector3::zeros(), Vector3::zeros()), |p| {
-                        (p.acceleration(t), p.velocity_change(t))
+                        let a = match p {
+                            // The cab's own acceleration, not its field.
+                            Pulse::Cab(c) => c.at(t).acceleration,
+                            p => p.acceleration(t),
+                        };
+                        (a, p.velocity_change(t))
                     });
                 out.extend(sae_positive_zero(a));
                 out.extend(sae_positive_zero(dv));

@@ -17,6 +17,7 @@ pub mod error;
 pub mod impact;
 pub mod map;
 pub mod map_png;
+pub mod motion_file;
 pub mod outcome;
 pub mod report;
 pub mod road;
