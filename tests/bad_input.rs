@@ -359,7 +359,11 @@ fn run_size_and_mass_bounds() {
     );
     check(
         &GOOD.replace("end_time = 0.05", "end_time = 1000.0\noutput_rate = 100000"),
-        &["simulation.output_rate", "output samples"],
+        &[
+            "simulation.output_rate",
+            "1.0000e8 rows of 10 columns",
+            "9.686 GiB",
+        ],
     );
     check(
         &GOOD.replace("mass = 1.0", "mass = 1e300"),

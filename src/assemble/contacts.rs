@@ -6,7 +6,9 @@ use crate::contact::geometry::{read_mesh, Plane, TriMeshSurface};
 use crate::contact::set::{ContactModel, Frame, PairModel, Shape, SurfaceModel};
 use crate::curve::Curve;
 use crate::dynamics::Model;
-use crate::model::{CaseFile, Characteristic, Contact, FractureSpec, ModelError, SurfaceShape};
+use crate::model::{
+    CaseFile, Characteristic, Contact, FractureSpec, ModelError, SurfaceShape, MAX_LENGTH,
+};
 use crate::motion::rotation;
 use nalgebra::{Isometry3, Point3, Translation3, Unit, Vector3};
 use std::collections::BTreeMap;
@@ -357,6 +359,15 @@ fn surfaces(
                 let (mut vertices, triangles) =
                     read_mesh(file).map_err(|e| mesh_error(e.to_string()))?;
                 vertices.iter_mut().for_each(|v| *v *= *scale);
+                // Scaled and placed, the mesh must stay in the scene (its
+                // products then stay finite).
+                let reach = offset.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+                if let Some(i) = vertices
+                    .iter()
+                    .position(|v| v.coords.amax() + reach > MAX_LENGTH)
+                {
+                    return Err(mesh_error(format!("vertex {} is {:?} m after scale {scale}, beyond the ±{MAX_LENGTH:e} m a scene may span", i + 1, vertices[i].coords.as_slice())));
+                }
                 let mesh = TriMeshSurface::new(&vertices, &triangles)
                     .map_err(|e| mesh_error(e.to_string()))?;
                 Shape::Mesh {

@@ -26,7 +26,9 @@ pub fn assemble_case(case_toml: &str, out: &Path) -> Result<assemble::System, St
     report::write_atomically(&case_path, case_toml.as_bytes())
         .map_err(|e| format!("{}: cannot write: {e}", case_path.display()))?;
     let loaded = model::load_case(&case_path).map_err(|e| e.to_string())?;
-    assemble::assemble(&loaded).map_err(|e| e.to_string())
+    let system = assemble::assemble(&loaded).map_err(|e| e.to_string())?;
+    simulate::check_memory(&system, &loaded, simulate::MEMORY_LIMIT).map_err(|e| e.to_string())?;
+    Ok(system)
 }
 
 /// Writes `case_toml` as `out/case.toml` and runs it; nothing else is

@@ -1,11 +1,11 @@
-//! `injury-sim run CASE.toml [--out DIR]`: run a case file, write its
+//! `injury-sim run CASE.toml [--out DIR] [--force]`: run a case file, write its
 //! channels, the kinematics filmstrip and report.html.
 
 use clap::Args as ClapArgs;
 use injury_sim::cases::case_report::{write_case_report, CaseReport};
 use injury_sim::cases::results::first_contacts;
 use injury_sim::cases::run::{record, write_channels};
-use injury_sim::{assemble, model};
+use injury_sim::{assemble, model, simulate};
 use std::path::PathBuf;
 
 /// Arguments of `injury-sim run`.
@@ -19,6 +19,9 @@ pub struct Args {
     /// Also export the dummy channels as an ISO-MME test into this folder.
     #[arg(long, value_name = "DIR")]
     iso_mme: Option<PathBuf>,
+    /// Run even when the output rows would take more than the memory limit (8 GiB).
+    #[arg(long)]
+    force: bool,
 }
 
 /// Runs the case and writes `channels.csv`, `kinematics.png` (a filmstrip
@@ -28,6 +31,10 @@ pub struct Args {
 pub fn execute(args: Args) -> Result<(), String> {
     let case = model::load_case(&args.case).map_err(|e| e.to_string())?;
     let system = assemble::assemble(&case).map_err(|e| e.to_string())?;
+    if !args.force {
+        simulate::check_memory(&system, &case, simulate::MEMORY_LIMIT)
+            .map_err(|e| e.to_string())?;
+    }
     let stem = args
         .case
         .file_stem()

@@ -14,3 +14,4 @@ pub use error::ModelError;
 pub use load::{load_case, read_toml};
 pub use schema::case_schema;
 pub use types::*;
+pub use validate::MAX_LENGTH;

@@ -22,17 +22,6 @@ pub fn validate(case: &CaseFile) -> Result<(), ModelError> {
                 format!("end_time / time_step = {steps:.3e} steps, more than the {MAX_STEPS:e} a run may take"),
             ));
         }
-        if s.end_time * s.output_rate > MAX_SAMPLES {
-            return Err(ModelError::invalid(
-                &s.file,
-                "simulation.output_rate",
-                s.output_rate,
-                format!(
-                    "end_time × output_rate = {:.3e} output samples, more than the {MAX_SAMPLES:e} kept in memory",
-                    s.end_time * s.output_rate
-                ),
-            ));
-        }
         if let Some(stop) = &s.stop {
             positive(&s.file, "simulation.stop.clear_for", stop.clear_for)?;
         }
@@ -68,7 +57,7 @@ pub fn validate(case: &CaseFile) -> Result<(), ModelError> {
     }
     for k in &case.kinematics {
         let f = |n: &str| format!("kinematic '{}' {n}", k.name);
-        finite3(&k.file, &f("position"), &k.position)?;
+        place3(&k.file, &f("position"), &k.position)?;
         finite3(&k.file, &f("rpy"), &k.rpy)?;
         finite3(&k.file, &f("velocity"), &k.velocity)?;
         non_negative(&k.file, &f("deceleration"), k.deceleration)?;
@@ -113,7 +102,7 @@ fn belt(b: &Belt) -> Result<(), ModelError> {
         ));
     }
     for (i, p) in b.points.iter().enumerate() {
-        finite3(&b.file, &f(&format!("points[{i}].point")), &p.point)?;
+        place3(&b.file, &f(&format!("points[{i}].point")), &p.point)?;
         if let Some(mu) = p.friction {
             non_negative(&b.file, &f(&format!("points[{i}].friction")), mu)?;
         }
@@ -260,9 +249,6 @@ fn characteristic(c: &Characteristic) -> Result<(), ModelError> {
 pub const MAX_SETTLE_TIME: f64 = 10.0;
 /// Most integration steps a run may take (about 3 hours at 3 µs a step).
 pub const MAX_STEPS: f64 = 4e9;
-/// Most output samples a run may keep (rows of channels.csv): at 300
-/// channels of 8 bytes, 2.4 GB.
-pub const MAX_SAMPLES: f64 = 1e6;
 /// Heaviest body, kg: a loaded truck; more is a typing error, and its
 /// inertia would swamp every contact.
 pub const MAX_MASS: f64 = 1e5;
@@ -278,16 +264,16 @@ fn body(b: &Body) -> Result<(), ModelError> {
             format!("more than {MAX_MASS:e} kg (a typing error?)"),
         ));
     }
-    finite3(&b.file, &f("position"), &b.position)?;
+    place3(&b.file, &f("position"), &b.position)?;
     finite3(&b.file, &f("rpy"), &b.rpy)?;
-    finite3(&b.file, &f("cg"), &b.cg)?;
+    place3(&b.file, &f("cg"), &b.cg)?;
     inertia(&b.file, &f("inertia"), &b.inertia)?;
     for e in &b.ellipsoids {
         let g = |n: &str| format!("body '{}' ellipsoid '{}' {n}", b.name, e.name);
-        finite3(&b.file, &g("center"), &e.center)?;
+        place3(&b.file, &g("center"), &e.center)?;
         finite3(&b.file, &g("rpy"), &e.rpy)?;
         for (i, a) in e.semi_axes.iter().enumerate() {
-            positive(&b.file, &g(&format!("semi_axes[{i}]")), *a)?;
+            length(&b.file, &g(&format!("semi_axes[{i}]")), *a)?;
         }
     }
     Ok(())
@@ -325,7 +311,7 @@ fn inertia(file: &Path, field: &str, v: &[f64]) -> Result<(), ModelError> {
 fn joint(j: &Joint) -> Result<(), ModelError> {
     let f = |n: &str| format!("joint '{}' {n}", j.name);
     if let Some(l) = &j.location {
-        finite3(&j.file, &f("location"), l)?;
+        place3(&j.file, &f("location"), l)?;
     }
     if let Some(a) = &j.axis {
         unit_axis(&j.file, &f("axis"), a)?;
@@ -386,14 +372,14 @@ fn surface(s: &Surface) -> Result<(), ModelError> {
             u,
             half_size,
         } => {
-            finite3(&s.file, &f("point"), point)?;
+            place3(&s.file, &f("point"), point)?;
             unit_axis(&s.file, &f("normal"), normal)?;
             if let Some(u) = u {
                 unit_axis(&s.file, &f("u"), u)?;
             }
             if let Some(h) = half_size {
-                positive(&s.file, &f("half_size[0]"), h[0])?;
-                positive(&s.file, &f("half_size[1]"), h[1])?;
+                length(&s.file, &f("half_size[0]"), h[0])?;
+                length(&s.file, &f("half_size[1]"), h[1])?;
                 if u.is_none() {
                     return Err(ModelError::invalid(
                         &s.file,
@@ -410,21 +396,21 @@ fn surface(s: &Surface) -> Result<(), ModelError> {
             rpy,
         } => {
             for (i, a) in semi_axes.iter().enumerate() {
-                positive(&s.file, &f(&format!("semi_axes[{i}]")), *a)?;
+                length(&s.file, &f(&format!("semi_axes[{i}]")), *a)?;
             }
-            finite3(&s.file, &f("center"), center)?;
+            place3(&s.file, &f("center"), center)?;
             finite3(&s.file, &f("rpy"), rpy)?;
         }
         SurfaceShape::Mesh {
             scale, offset, rpy, ..
         } => {
             positive(&s.file, &f("scale"), *scale)?;
-            finite3(&s.file, &f("offset"), offset)?;
+            place3(&s.file, &f("offset"), offset)?;
             finite3(&s.file, &f("rpy"), rpy)?;
         }
     }
     if let Some(p) = &s.padding {
-        positive(&s.file, &f("padding.thickness"), p.thickness)?;
+        length(&s.file, &f("padding.thickness"), p.thickness)?;
         positive(&s.file, &f("padding.scale"), p.scale)?;
     }
     Ok(())
@@ -510,6 +496,39 @@ fn finite3(file: &Path, field: &str, v: &Vec3) -> Result<(), ModelError> {
         Ok(())
     } else {
         Err(ModelError::invalid(file, field, v, "must be finite"))
+    }
+}
+
+/// Largest coordinate or length a case may give, m: a crash scene fits in
+/// 10 km. Beyond it is a typing error, and squares and cross products of
+/// lengths this size are still far from overflowing.
+pub const MAX_LENGTH: f64 = 1e4;
+
+/// A point: finite and within ±[`MAX_LENGTH`] on every axis.
+fn place3(file: &Path, field: &str, v: &Vec3) -> Result<(), ModelError> {
+    finite3(file, field, v)?;
+    match v.iter().all(|x| x.abs() <= MAX_LENGTH) {
+        true => Ok(()),
+        false => Err(ModelError::invalid(
+            file,
+            field,
+            v,
+            format!("must be within ±{MAX_LENGTH:e} m (a typing error?)"),
+        )),
+    }
+}
+
+/// A length: positive, finite and at most [`MAX_LENGTH`].
+fn length(file: &Path, field: &str, x: f64) -> Result<(), ModelError> {
+    positive(file, field, x)?;
+    match x <= MAX_LENGTH {
+        true => Ok(()),
+        false => Err(ModelError::invalid(
+            file,
+            field,
+            x,
+            format!("must be at most {MAX_LENGTH:e} m (a typing error?)"),
+        )),
     }
 }
 

@@ -4,11 +4,13 @@
 
 mod energy;
 mod frames;
+mod memory;
 mod observer;
 mod settle;
 mod step;
 
 pub use energy::Energy;
+pub use memory::{check_memory, output_bytes, MEMORY_LIMIT};
 pub use observer::Observer;
 pub use settle::{Settled, REST_ACCELERATION};
 
