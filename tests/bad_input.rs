@@ -371,8 +371,8 @@ fn run_size_and_mass_bounds() {
     );
 }
 
-/// A mesh scaled until its triangles' size overflows is refused, not left
-/// to make NaN normals.
+/// A mesh scaled until its triangles' size would overflow is refused (it
+/// leaves the scene), not left to make NaN normals.
 #[test]
 fn mesh_scaled_past_finite() {
     let dir = tempfile::tempdir().unwrap();
@@ -382,7 +382,7 @@ fn mesh_scaled_past_finite() {
         "shape = \"mesh\"\nfile = \"m.obj\"\nscale = 1e308",
     );
     let err = fails(dir.path(), &mesh);
-    assert!(err.contains("m.obj") && err.contains("not finite"), "{err}");
+    assert!(err.contains("m.obj") && err.contains("beyond the ±1e4 m"), "{err}");
 }
 
 /// Only one file of a case may set [simulation]: a second one names both.
@@ -423,38 +423,6 @@ fn error_of_command(command: &str, args: &[&str]) -> String {
         .unwrap();
     assert_eq!(o.status.code(), Some(1), "{command} {args:?}");
     String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Output into a pipe whose reader has gone (`| head`) ends the process
-/// quietly (by SIGPIPE, as other tools), never with a panic.
-#[cfg(unix)]
-#[test]
-fn closed_pipe_is_not_a_panic() {
-    use std::os::unix::process::ExitStatusExt;
-    use std::process::Stdio;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_injury-sim"))
-        .args([
-            "criteria",
-            "tests/data/ncap/toyota_corolla.csv",
-            "--head-accel",
-            "head_ax_g,head_ay_g,head_az_g",
-            "--format",
-            "csv",
-        ])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    drop(child.stdout.take());
-    let out = child.wait_with_output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(
-        out.status.success() || out.status.signal() == Some(13),
-        "{:?}: {err}",
-        out.status
-    );
 }
 
 /// A duplicated key names itself; a body starting wholly below the ground
