@@ -55,8 +55,15 @@ fn consistent(csv: &Path, reference: &str) {
         return;
     };
     let mut lines = text.lines();
-    assert_eq!(lines.next(), reference.lines().next(), "header of {text}");
-    for row in lines {
+    let (header, rows): (_, Vec<&str>) = (lines.next().unwrap_or_default(), lines.collect());
+    let full = reference.lines().next().unwrap();
+    // Before the first run finishes the criteria columns are not known yet.
+    let factors = &full[..full.find(",status,").unwrap()];
+    match rows.is_empty() {
+        true => assert!(header.starts_with(factors), "header of {text}"),
+        false => assert_eq!(header, full, "header of {text}"),
+    }
+    for row in rows {
         assert!(
             reference.lines().any(|r| r == row),
             "row {row:?} of\n{text}"
@@ -65,7 +72,7 @@ fn consistent(csv: &Path, reference: &str) {
 }
 
 /// 20 cycles of: resume a study of 20 runs, wait a random time (seeded,
-/// up to about two runs' time), send
+/// up to about half a run's time), send
 /// SIGINT or SIGTERM (and, one time in three, a second signal, which quits
 /// at once); study.csv is whole after each, and a last resume ends with the
 /// bytes of the uninterrupted study. About two minutes on 2 loaded cores:
@@ -84,7 +91,9 @@ fn interrupted_twenty_times_and_resumed_gives_the_same_bytes() {
     let out = dir.path().join("soak");
     let csv = out.join("study.csv");
     let mut rng = oorandom::Rand64::new(18);
-    let window = took.as_millis() as u64 / 10;
+    // Up to about half a run: the signal falls during start-up (before any
+    // run), in a run or in the writing of study.csv.
+    let window = took.as_millis() as u64 / 40;
     let mut interrupted = 0;
     for cycle in 0..20 {
         let child = study(&file, &out, true).spawn().unwrap();
@@ -111,6 +120,7 @@ fn interrupted_twenty_times_and_resumed_gives_the_same_bytes() {
         consistent(&csv, &expected);
         interrupted += usize::from(!st.success());
     }
+    eprintln!("{interrupted} of 20 cycles interrupted the study");
     // Most cycles stopped the study part-way (the last few may find it done).
     assert!(
         interrupted >= 15,
