@@ -75,11 +75,9 @@ fn consistent(csv: &Path, reference: &str) {
 /// up to about half a run's time), send
 /// SIGINT or SIGTERM (and, one time in three, a second signal, which quits
 /// at once); study.csv is whole after each, and a last resume ends with the
-/// bytes of the uninterrupted study. About two minutes on 2 loaded cores:
-/// `cargo test --release --test reliability_study -- --ignored`.
+/// bytes of the uninterrupted study. About 20 s on 2 loaded cores.
 #[cfg(unix)]
 #[test]
-#[ignore]
 fn interrupted_twenty_times_and_resumed_gives_the_same_bytes() {
     use std::os::unix::process::ExitStatusExt;
     let dir = tempfile::tempdir().unwrap();
