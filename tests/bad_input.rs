@@ -382,7 +382,10 @@ fn mesh_scaled_past_finite() {
         "shape = \"mesh\"\nfile = \"m.obj\"\nscale = 1e308",
     );
     let err = fails(dir.path(), &mesh);
-    assert!(err.contains("m.obj") && err.contains("beyond the ±1e4 m"), "{err}");
+    assert!(
+        err.contains("m.obj") && err.contains("beyond the ±1e4 m"),
+        "{err}"
+    );
 }
 
 /// Only one file of a case may set [simulation]: a second one names both.
