@@ -103,6 +103,8 @@ proptest! {
     fn channel_csv_never_panics(data in prop_oneof![bytes(), near(CSV)]) {
         if let Ok(t) = ChannelTable::from_reader("p.csv", data.as_slice(), None) {
             for name in t.headers().to_vec() {
+                // Not resampled: an arbitrary time span may ask for up to
+                // the 1e8-sample cap (800 MB); see the test below.
                 let _ = t.signal(&name, None);
             }
         }
@@ -128,6 +130,24 @@ proptest! {
         let _ = load_case(&path);
         let _ = Spec::parse(Path::new("s.toml"), &String::from_utf8_lossy(&data), BASES);
     }
+}
+
+/// Found by the channel_csv fuzz target: a time column spanning 1.1e50 s
+/// resampled at 0.1 ms overflowed the sample count (a panic, or an
+/// allocation that aborts); it is an error naming the interval.
+#[test]
+fn resampling_a_huge_time_span_is_an_error() {
+    let csv = b"time (s),a (g)\n0,1\n1.1e50,3\n";
+    let t = ChannelTable::from_reader("p.csv", &csv[..], None).unwrap();
+    let err = t.signal("a (g)", Some(1e-4)).unwrap_err().to_string();
+    assert!(
+        err.contains("resampling interval") && err.contains("1e8 samples"),
+        "{err}"
+    );
+    // 1 s at 0.1 ms is fine: 10001 samples.
+    let csv = b"time (s),a (g)\n0,1\n1,3\n";
+    let t = ChannelTable::from_reader("p.csv", &csv[..], None).unwrap();
+    assert_eq!(t.signal("a (g)", Some(1e-4)).unwrap().values.len(), 10001);
 }
 
 /// A ball of `mass` and `radius` dropped from `gap` above a plane with a

@@ -63,6 +63,11 @@ pub(crate) fn uniform_grid(t: &[f64]) -> Result<(f64, f64), (usize, GridFault)> 
     }
 }
 
+/// Most samples a resampled signal may have (800 MB of values): a time
+/// column far longer than a crash test, or not in seconds, is an error
+/// rather than an allocation that fails.
+const MAX_RESAMPLED: f64 = 1e8;
+
 /// Linear interpolation of `(t, v)` onto `t[0] + k·dt`, k = 0 … ⌊(t_last − t[0])/dt⌋.
 pub fn resample_linear(t: &[f64], v: &[f64], dt: f64) -> Result<Signal, SignalError> {
     if !(dt.is_finite() && dt > 0.0) {
@@ -86,7 +91,16 @@ pub fn resample_linear(t: &[f64], v: &[f64], dt: f64) -> Result<Signal, SignalEr
         });
     }
     let t0 = t[0];
-    let n = ((t[t.len() - 1] - t0) / dt + 1e-9).floor() as usize + 1;
+    let span = (t[t.len() - 1] - t0) / dt + 1e-9;
+    if span.is_nan() || span >= MAX_RESAMPLED {
+        return Err(SignalError::Parameter {
+            name: "resampling interval",
+            value: dt,
+            message:
+                "gives more than 1e8 samples over the time column's span (is the time in seconds?)",
+        });
+    }
+    let n = span.floor() as usize + 1;
     let mut seg = 0;
     let values = (0..n)
         .map(|k| {
