@@ -101,6 +101,7 @@ fn law() -> Arc<ContactLaw> {
         bottom_out: None,
         hysteresis_slope: None,
         fracture: None,
+        table_end: 1.0,
     }))
 }
 

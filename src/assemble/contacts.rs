@@ -156,6 +156,10 @@ pub(super) fn characteristics(
             bottom_out: None,
             hysteresis_slope: c.hysteresis_slope,
             fracture: None,
+            table_end: match c.loading {
+                Some(_) => loading.x_max(),
+                None => f64::INFINITY,
+            },
         };
         if out.insert(c.name.clone(), (side, c)).is_some() {
             return Err(ModelError::invalid(
@@ -387,6 +391,7 @@ fn surfaces(
                 .unloading
                 .map(|u| u.stretched(stretch, stretch * p.scale));
             pad.max_deflection *= stretch;
+            pad.table_end *= stretch;
             pad.bottom_out = Some(p.thickness);
             side = Some(match side {
                 Some(structure) => Side::from_law(&ContactLaw::series(&pad, &structure)),

@@ -4,6 +4,7 @@
 //! the animated view.
 
 use crate::cases::padding::Padding;
+use crate::cases::plausibility::PLAUSIBILITY;
 use crate::cases::run::Recorded;
 use crate::report::{self, Event, Figure, Page, Plot, Section, SummaryRow};
 use std::path::Path;
@@ -123,6 +124,10 @@ pub fn write_case_report(out: &Path, r: CaseReport) -> Result<(), String> {
         figures.push(c.map_err(e)?);
     }
     let mut facts = r.facts;
+    let verdict = r.rows.iter().find(|x| x.criterion == PLAUSIBILITY);
+    if let Some(v) = verdict {
+        facts.push((PLAUSIBILITY.into(), format!("{}: {}", v.rating, v.note)));
+    }
     facts.push((
         "time step".into(),
         format!("{} µs", r.recorded.time_step * 1e6),

@@ -16,6 +16,7 @@ pub mod padding;
 pub mod pedestrian;
 pub mod pedestrian_report;
 pub mod pedestrian_results;
+pub mod plausibility;
 pub mod plots;
 pub mod posture;
 pub mod results;

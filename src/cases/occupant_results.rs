@@ -5,7 +5,7 @@
 //! belt forces, plus the head's forward excursion. Limits: FMVSS 208 and the
 //! Euro NCAP AOP sliding scales (src/criteria).
 
-use super::results::{energy_balance, info, peak, rated, Table};
+use super::results::{info, peak, rated, Table};
 use crate::criteria::exceedance::{level_held_for, DurationMode};
 use crate::criteria::femur::{euro_ncap_corridor, femur, FMVSS208_FEMUR_LIMIT};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
@@ -309,7 +309,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         "mm",
         "head CG travel toward the front, vehicle frame",
     ));
-    rows.push(energy_balance(&t)?);
+    rows.extend(super::plausibility::rows(channels)?);
 
     Ok(Results {
         rows,

@@ -6,7 +6,7 @@
 //! compression, shear and bending apart (`criteria::load_cell`).
 
 use super::pedestrian::G;
-use super::results::{energy_balance, first_contacts, info, peak, rated, Table};
+use super::results::{first_contacts, info, peak, rated, Table};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
 use crate::criteria::legform::EEVC_WG17_HIGHER;
 use crate::criteria::load_cell::Components;
@@ -237,7 +237,7 @@ pub fn evaluate(
         ),
         "Euro NCAP",
     ));
-    rows.push(energy_balance(&t)?);
+    rows.extend(super::plausibility::rows(channels)?);
     Ok(Results {
         rows,
         events,

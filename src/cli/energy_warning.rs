@@ -1,12 +1,18 @@
-//! The terminal line for a run whose energy balance error exceeds its limit
-//! (the same row rates it in the report's summary).
+//! The terminal lines for a run whose energy balance error exceeds its limit
+//! or whose plausibility verdict is "implausible" (the same rows rate it in
+//! the report's summary).
 
-use injury_sim::cases::results::{energy_balance, Table, ENERGY_BALANCE};
+use injury_sim::cases::plausibility;
+use injury_sim::cases::results::ENERGY_BALANCE;
 use injury_sim::report::SummaryRow;
 use injury_sim::simulate::Channels;
 
-/// Logs a warning when the energy balance row is exceeded.
+/// Logs a warning when the energy balance row is exceeded, and one when
+/// the run is implausible.
 pub fn from_rows(rows: &[SummaryRow]) {
+    if let Some(why) = plausibility::implausible(rows) {
+        log::warn!("implausible run: {why}");
+    }
     if let Some(r) = rows.iter().find(|r| r.criterion == ENERGY_BALANCE) {
         if r.rating == "exceeded" {
             let at = r
@@ -27,7 +33,7 @@ pub fn from_rows(rows: &[SummaryRow]) {
 
 /// The same for the channels of a plain run.
 pub fn from_channels(channels: &Channels) {
-    if let Ok(row) = energy_balance(&Table(channels)) {
-        from_rows(&[row]);
+    if let Ok(rows) = plausibility::rows(channels) {
+        from_rows(&rows);
     }
 }

@@ -35,6 +35,10 @@ pub struct ContactLaw {
     pub max_deflection: f64,
     /// How the surface breaks (laminated glass), if it does.
     pub fracture: Option<Box<Fracture>>,
+    /// Deflection up to which every side is within its own table, m:
+    /// beyond it the force is extrapolated past the sourced data (the
+    /// characteristic has bottomed out); ∞ when no side has a table end.
+    pub sourced: f64,
 }
 
 /// Fracture of a brittle surface (laminated glass): once a contact's
@@ -77,6 +81,9 @@ pub struct Side {
     pub hysteresis_slope: Option<f64>,
     /// How this side breaks, if it does.
     pub fracture: Option<SideFracture>,
+    /// Deflection of the last point of its loading table, m (∞ for a
+    /// linear stiffness and for the rigid side, which have no table end).
+    pub table_end: f64,
 }
 
 /// What the law remembers of a contact between steps.
@@ -112,9 +119,12 @@ pub struct Friction {
 impl ContactLaw {
     /// The law of a single side.
     pub fn from_side(side: &Side) -> Self {
-        if side.bottom_out.is_some() {
-            // A padding layer alone bottoms onto a rigid structure.
-            return Self::series(side, &Side::rigid());
+        if let Some(t) = side.bottom_out {
+            // A padding layer alone bottoms onto a rigid structure, whose
+            // force no table gives.
+            let mut law = Self::series(side, &Side::rigid());
+            law.sourced = law.sourced.min(t);
+            return law;
         }
         let slope = side.loading.max_slope();
         ContactLaw {
@@ -133,6 +143,7 @@ impl ContactLaw {
                     broken: ContactLaw::from_side(&f.then),
                 })
             }),
+            sourced: side.table_end,
         }
     }
 
@@ -149,6 +160,13 @@ impl ContactLaw {
             )),
         };
         let hunt_crossley = series_damping(a, b, &loading);
+        // The same force passes through both sides: the pair leaves the
+        // sourced range when the first side leaves its table.
+        let end = sourced_force(a).min(sourced_force(b));
+        let sourced = match end.is_finite() {
+            true => inverse(&loading, None, end).1,
+            false => f64::INFINITY,
+        };
         let default_slope = DEFAULT_HYSTERESIS_FACTOR * loading.max_slope();
         let hysteresis_slope = match (a.hysteresis_slope, b.hysteresis_slope) {
             (Some(x), Some(y)) => x * y / (x + y),
@@ -164,6 +182,7 @@ impl ContactLaw {
             max_deflection: a.max_deflection.min(a.bottom_out.unwrap_or(f64::INFINITY))
                 + b.max_deflection.min(b.bottom_out.unwrap_or(f64::INFINITY)),
             fracture: series_fracture(a, b),
+            sourced,
         }
     }
 
@@ -173,6 +192,14 @@ impl ContactLaw {
         match (&self.fracture, broken) {
             (Some(f), true) => &f.broken,
             _ => self,
+        }
+    }
+
+    /// The force at the end of the sourced range ([`Self::sourced`]), N (∞ without an end).
+    pub fn sourced_force(&self) -> f64 {
+        match self.sourced.is_finite() {
+            true => self.loading.eval(self.sourced),
+            false => f64::INFINITY,
         }
     }
 
@@ -330,6 +357,7 @@ impl Side {
                 radius: f.radius,
                 then: Box::new(Side::from_law(&f.broken)),
             }),
+            table_end: law.sourced,
         }
     }
 
@@ -344,8 +372,19 @@ impl Side {
             bottom_out: None,
             hysteresis_slope: None,
             fracture: None,
+            table_end: f64::INFINITY,
         }
     }
+}
+
+/// Force at which `side` leaves its table, N: ∞ without a table end, and
+/// for a padding that bottoms out (its thickness) before its table ends —
+/// beyond, it is crushed solid and the structure behind carries the force.
+fn sourced_force(side: &Side) -> f64 {
+    if !side.table_end.is_finite() || side.bottom_out.is_some_and(|t| t <= side.table_end) {
+        return f64::INFINITY;
+    }
+    side.loading.eval(side.table_end)
 }
 
 /// Fracture of two sides in series: the same force passes through both, so
@@ -522,6 +561,7 @@ mod tests {
             bottom_out: None,
             hysteresis_slope: None,
             fracture: None,
+            table_end: f64::INFINITY,
         }
     }
 

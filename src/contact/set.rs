@@ -109,6 +109,52 @@ pub struct ContactState {
     pair_buffers: PairBuffers,
     /// Pairs whose narrow phase ran in the latest step.
     queried: usize,
+    /// The peaks each pair has reached so far in the run.
+    pub peaks: Vec<PairPeak>,
+}
+
+/// The largest loads one contact pair has reached in a run (the plausibility
+/// check's input).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairPeak {
+    /// Characteristic deflection where it went furthest beyond its sourced
+    /// range (or, within it, nearest its end), m.
+    pub deflection: f64,
+    /// The end of the sourced range of the law followed then
+    /// ([`ContactLaw::sourced`]), m.
+    pub sourced: f64,
+    /// Largest elastic (table) force, N.
+    pub elastic: f64,
+    /// Largest normal force (with damping), N.
+    pub normal: f64,
+    /// Largest closing rate while in contact, m/s.
+    pub rate: f64,
+}
+
+impl Default for PairPeak {
+    fn default() -> Self {
+        PairPeak {
+            deflection: 0.0,
+            sourced: f64::INFINITY,
+            elastic: 0.0,
+            normal: 0.0,
+            rate: 0.0,
+        }
+    }
+}
+
+impl PairPeak {
+    /// Takes in one contact of the pair: deflection `d` on a law sourced to
+    /// `sourced`, its elastic and normal forces and its closing rate.
+    #[inline]
+    fn record(&mut self, d: f64, sourced: f64, elastic: f64, normal: f64, rate: f64) {
+        if d - sourced > self.deflection - self.sourced {
+            (self.deflection, self.sourced) = (d, sourced);
+        }
+        self.elastic = self.elastic.max(elastic);
+        self.normal = self.normal.max(normal);
+        self.rate = self.rate.max(rate);
+    }
 }
 
 /// Energies and powers of the contact forces of one step.
@@ -151,6 +197,7 @@ impl ContactState {
             broad: Broad::new(model),
             pair_buffers: PairBuffers::default(),
             queried: 0,
+            peaks: vec![PairPeak::default(); model.pairs.len()],
         }
     }
 
@@ -300,6 +347,7 @@ impl ContactModel {
                     &mut state.broken[pair.b],
                 );
                 let normal = law.normal_force(elastic, deflection, rate);
+                state.peaks[k].record(deflection, law.sourced, elastic, normal, rate);
                 let slip = rel + c.normal * rate;
                 let stiffness = if deflection > 0.0 {
                     elastic / deflection

@@ -5,6 +5,7 @@
 mod energy;
 mod frames;
 mod observer;
+pub mod peaks;
 mod settle;
 mod step;
 
@@ -29,6 +30,9 @@ pub struct Channels {
     pub rows: Vec<Vec<f64>>,
     /// The settling phase before t = 0, when the case has one.
     pub settled: Option<Settled>,
+    /// Contact and body peaks for the plausibility check (empty for
+    /// channels read back from a file).
+    pub peaks: peaks::RunPeaks,
 }
 
 /// Why a run stopped early. The channels computed so far are kept.
@@ -68,7 +72,9 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
         names: column_names(system),
         rows: Vec::with_capacity(steps / settings.output_every + 1),
         settled: None,
+        peaks: peaks::RunPeaks::default(),
     };
+    let mut peaks = peaks::RunPeaks::new(system);
     behind_a_plane(system, &mut stepper, &state).map_err(|m| failure(0.0, m, &channels))?;
     let mut sensors = None;
     if let Some(max_time) = settings.settle {
@@ -100,6 +106,7 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
             failure(t, too_deep(system, &e, what), &channels)
         })?;
         let data = &stepper.data;
+        peaks.step(system, data);
         let sample = step % settings.output_every == 0;
         energy.account(system, &state, data, &forces, sample);
         if sample {
@@ -138,6 +145,8 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
             integrate::step(model, &mut state, &stepper.data.qdd, dt);
         }
     }
+    peaks.finish(system, &stepper.contact);
+    channels.peaks = peaks;
     Ok(channels)
 }
 

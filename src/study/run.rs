@@ -34,7 +34,12 @@ pub fn run_dir(out: &Path, index: usize, plan_len: usize) -> std::path::PathBuf 
 /// Runs one planned run; the outcome does not depend on the thread or on
 /// the other runs (each has its own system and state). Also returns the
 /// limits of its criteria columns.
-fn one(spec: &Spec, run: &Run, plan_len: usize, ex: &Execution) -> (Outcome, Vec<(String, f64)>) {
+fn one(
+    spec: &Spec,
+    run: &Run,
+    plan_len: usize,
+    ex: &Execution,
+) -> (Outcome, Vec<(String, f64)>, Option<String>) {
     let dir = run_dir(ex.out, run.index, plan_len);
     let point = spec.point(&run.values);
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -56,17 +61,20 @@ fn one(spec: &Spec, run: &Run, plan_len: usize, ex: &Execution) -> (Outcome, Vec
             (
                 Outcome::Done(rows.iter().map(|r| (column(r), r.value)).collect()),
                 limits,
+                crate::cases::plausibility::implausible(&rows).map(str::to_string),
             )
         }
         Ok(Err(why)) => (
             Outcome::Failed(why.replace(&prefix, "").replace('\n', " ")),
             Vec::new(),
+            None,
         ),
         Err(_) => (
             Outcome::Failed(
                 "the run panicked (a bug: please report it with the study file)".into(),
             ),
             Vec::new(),
+            None,
         ),
     }
 }
@@ -93,10 +101,11 @@ pub fn execute(
                 }
                 let run = &plan[todo[k]];
                 let start = Instant::now();
-                let (outcome, limits) = one(spec, run, plan.len(), ex);
+                let (outcome, limits, implausible) = one(spec, run, plan.len(), ex);
                 let record = Record {
                     index: run.index,
                     outcome,
+                    implausible,
                 };
                 if tx
                     .send((record, start.elapsed().as_secs_f64(), limits))

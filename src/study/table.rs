@@ -9,6 +9,10 @@ use crate::report::write_atomically;
 use std::collections::BTreeMap;
 use std::path::Path;
 
+/// The start of the status of a finished run that is not plausible,
+/// followed by the reasons.
+pub const IMPLAUSIBLE: &str = "implausible: ";
+
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Outcome {
@@ -23,6 +27,9 @@ pub enum Outcome {
 pub struct Record {
     pub index: usize,
     pub outcome: Outcome,
+    /// Why a finished run is not plausible (its plausibility verdict's
+    /// reasons); its results are kept.
+    pub implausible: Option<String>,
 }
 
 /// Finished runs by plan index, and their wall times, s.
@@ -60,6 +67,14 @@ impl Results {
         }
     }
 
+    /// How many finished runs are not plausible.
+    pub fn implausible(&self) -> usize {
+        self.records
+            .values()
+            .filter(|r| r.implausible.is_some())
+            .count()
+    }
+
     /// How many finished runs failed.
     pub fn failed(&self) -> usize {
         self.records
@@ -91,7 +106,10 @@ pub fn rows(spec: &Spec, plan: &[Run], results: &Results) -> (Vec<String>, Vec<V
         row.extend(plan[r.index].values.iter().map(|v| v.to_string()));
         match &r.outcome {
             Outcome::Done(_) => {
-                row.push("ok".into());
+                row.push(match &r.implausible {
+                    Some(why) => format!("{IMPLAUSIBLE}{why}"),
+                    None => "ok".into(),
+                });
                 row.extend(criteria.iter().map(|c| {
                     results
                         .value(r.index, c)
@@ -190,8 +208,10 @@ pub fn read(dir: &Path, spec: &Spec, plan: &[Run]) -> Result<Results, String> {
                 ),
             ));
         }
-        let outcome = match &row[n + 1] {
-            "ok" => {
+        let status = &row[n + 1];
+        let implausible = status.strip_prefix(IMPLAUSIBLE).map(str::to_string);
+        let outcome = match status {
+            s if s == "ok" || implausible.is_some() => {
                 let mut values = Vec::new();
                 for (c, s) in criteria.iter().zip(row.iter().skip(n + 2)) {
                     if !s.is_empty() {
@@ -204,9 +224,21 @@ pub fn read(dir: &Path, spec: &Spec, plan: &[Run]) -> Result<Results, String> {
                 Outcome::Done(values)
             }
             "failed" => Outcome::Failed(row[row.len() - 1].to_string()),
-            s => return Err(at(line, format!("status '{s}': expected ok or failed"))),
+            s => {
+                return Err(at(
+                    line,
+                    format!("status '{s}': expected ok, {IMPLAUSIBLE}… or failed"),
+                ))
+            }
         };
-        results.records.insert(index, Record { index, outcome });
+        results.records.insert(
+            index,
+            Record {
+                index,
+                outcome,
+                implausible,
+            },
+        );
     }
     if let Ok(mut t) = csv::Reader::from_path(dir.join("timing.csv")) {
         for row in t.records().flatten() {

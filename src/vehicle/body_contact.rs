@@ -176,6 +176,7 @@ fn law(path: &Path, i: usize, c: &CharacteristicEntry) -> Result<ContactLaw, Mod
     Ok(ContactLaw {
         unloading: Some(loading.scaled(u)),
         max_deflection: loading.x_max(),
+        sourced: loading.x_max(),
         loading,
         hysteresis_slope: k,
         hunt_crossley: constant(a),

@@ -120,6 +120,7 @@ pub fn channels(run: &Run) -> Channels {
         names: channel_names(),
         rows: run.samples.iter().map(row).collect(),
         settled: None,
+        peaks: Default::default(),
     }
 }
 
