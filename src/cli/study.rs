@@ -161,16 +161,18 @@ pub fn execute(args: Args) -> Result<(), String> {
     }
 }
 
-/// Where the results are and how many runs they hold (a warning when some failed).
+/// Where the results are and how many runs they hold (a warning when some
+/// failed or are implausible).
 fn report(f: &Finished, out: &Path, shard: bool) {
     let (done, failed) = (f.results.records.len(), f.results.failed());
-    let level = match failed {
+    let implausible = f.results.implausible();
+    let level = match failed + implausible {
         0 => log::Level::Info,
         _ => log::Level::Warn,
     };
     log::log!(
         level,
-        "{}: {done} of {} runs in study.csv ({failed} failed)",
+        "{}: {done} of {} runs in study.csv ({failed} failed, {implausible} implausible)",
         out.join("study.csv").display(),
         f.plan.len(),
     );
