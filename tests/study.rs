@@ -232,7 +232,14 @@ fn jobs_1_jobs_2_and_merged_shards_give_identical_bytes() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(d("one/study.csv")).unwrap();
     assert_eq!(csv.lines().count(), 5, "{csv}");
-    assert!(csv.lines().skip(1).all(|l| l.contains(",ok,")), "{csv}");
+    // Every run finished (run 2, the thigh past the end of the half-scale
+    // padded headlamp's table, is "implausible: …", its results kept).
+    assert!(
+        csv.lines()
+            .skip(1)
+            .all(|l| l.contains(",ok,") || l.contains(",\"implausible: ")),
+        "{csv}"
+    );
     assert!(
         std::fs::read_to_string(d("s1/study.csv"))
             .unwrap()
