@@ -5,7 +5,7 @@
 //! head's peak acceleration against what the forces its characteristics can
 //! deliver within their tables give its mass, and finite channels.
 
-use super::results::{energy_balance, Table};
+use super::results::{energy_balance, Table, ENERGY_BALANCE};
 use crate::report::SummaryRow;
 use crate::simulate::peaks::RunPeaks;
 use crate::simulate::Channels;
@@ -38,7 +38,7 @@ pub fn rows(channels: &Channels) -> Result<Vec<SummaryRow>, String> {
     let mut reasons = Vec::new();
     if energy.rating == "exceeded" {
         reasons.push(format!(
-            "energy balance error {:.2} % (limit {:.0} %)",
+            "{ENERGY_BALANCE} {:.2} % (limit {:.0} %)",
             energy.value,
             energy.limit.unwrap_or(0.0)
         ));

@@ -8,10 +8,18 @@ use injury_sim::report::SummaryRow;
 use injury_sim::simulate::Channels;
 
 /// Logs a warning when the energy balance row is exceeded, and one when
-/// the run is implausible.
+/// the run is implausible for another reason.
 pub fn from_rows(rows: &[SummaryRow]) {
-    if let Some(why) = plausibility::implausible(rows) {
-        log::warn!("implausible run: {why}");
+    // The energy reason has its own, more detailed line below.
+    let other: Vec<&str> = plausibility::implausible(rows)
+        .map(|why| {
+            why.split("; ")
+                .filter(|r| !r.starts_with(ENERGY_BALANCE))
+                .collect()
+        })
+        .unwrap_or_default();
+    if !other.is_empty() {
+        log::warn!("implausible run: {}", other.join("; "));
     }
     if let Some(r) = rows.iter().find(|r| r.criterion == ENERGY_BALANCE) {
         if r.rating == "exceeded" {
