@@ -78,5 +78,6 @@ pub fn filter_channels(channels: &Channels, list: &ChannelList) -> Result<Channe
             .map(|i| out.iter().map(|c| c[i]).collect())
             .collect(),
         settled: channels.settled,
+        peaks: channels.peaks.clone(),
     })
 }

@@ -81,6 +81,7 @@ pub fn write_motion(dir: &Path, run: &Run, cg_in_v: &Vector3<f64>) -> Result<(),
         names: COLUMNS.iter().map(|(n, _)| n.to_string()).collect(),
         rows: run.samples.iter().map(|s| row(s, cg_in_v)).collect(),
         settled: None,
+        peaks: Default::default(),
     };
     let path = dir.join("motion.csv");
     write_channels(&path, &channels).map_err(|e| ReportError::io(&path, e))?;
