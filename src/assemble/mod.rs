@@ -5,6 +5,7 @@
 
 mod belts;
 mod contacts;
+mod overlap;
 mod sensors;
 mod tree;
 
@@ -53,6 +54,7 @@ pub fn assemble(case: &CaseFile) -> Result<System, ModelError> {
     run.stop = stop_rule(case, &contact)?;
     let mut at_start = crate::dynamics::Data::new(&model);
     crate::dynamics::kinematics::forward(&model, &initial, &mut at_start);
+    overlap::check(case, &model, &contact, &at_start)?;
     let belts = belts::build(case, &model, &at_start.pose)?;
     let sensors = zeroed_gauges(&at_start, &sensors::build(case, &model, &contact, &belts)?);
     let pulse = case.pulse.as_ref().map(pulse);

@@ -240,12 +240,20 @@ fn initial_coordinates(j: &Joint, kind: &JointType, state: &mut State) -> Result
         JointType::Spherical => (3, 3),
         k => (k.nv(), k.nv()),
     };
-    if !j.initial.is_empty() && j.initial.len() != nq_in {
+    // A free joint may add an initial rotation vector to its displacement.
+    let with_rotation = *kind == JointType::Free && j.initial.len() == 6;
+    if !j.initial.is_empty() && j.initial.len() != nq_in && !with_rotation {
         return Err(ModelError::invalid(
             &j.file,
             field("initial"),
             &j.initial,
-            format!("expected {nq_in} values"),
+            match kind {
+                JointType::Free => {
+                    "expected 3 values (displacement) or 6 (displacement, rotation vector)"
+                        .to_string()
+                }
+                _ => format!("expected {nq_in} values"),
+            },
         ));
     }
     if !j.rate.is_empty() && j.rate.len() != nv_in {
@@ -260,7 +268,12 @@ fn initial_coordinates(j: &Joint, kind: &JointType, state: &mut State) -> Result
     match kind {
         JointType::Free => {
             state.q.extend((0..3).map(|k| value(&j.initial, k)));
-            state.q.extend([1.0, 0.0, 0.0, 0.0]);
+            let r = UnitQuaternion::from_scaled_axis(Vector3::new(
+                value(&j.initial, 3),
+                value(&j.initial, 4),
+                value(&j.initial, 5),
+            ));
+            state.q.extend([r.w, r.i, r.j, r.k]);
             state.v.extend(j.angular_velocity);
             state.v.extend(j.velocity);
         }

@@ -77,6 +77,30 @@ pub const SURFACES: [&str; 24] = [
     "shield_inner_right",
 ];
 
+/// The name (channel and criterion prefix) of the driver in a passenger case.
+pub const DRIVER: &str = "driver";
+/// The cab's interior, shared by the dummies of a case, relative to the data root.
+pub const INTERIOR: &str = "vehicle_geometry/three_wheeler/interior.toml";
+/// Contacts of a passenger with the driver ahead, relative to the data root.
+pub const PASSENGER_DRIVER_CONTACTS: &str = "cases/common/passenger_driver_contacts.toml";
+
+/// A seat's files, relative to the data root: the seat (dummy, interior and
+/// contacts) and the belt.
+fn seat_files(seat: Seat, belt: Belt) -> Vec<String> {
+    let seat = seat.file_name();
+    let mut files = vec![format!("cases/common/seat_{seat}.toml")];
+    match belt {
+        Belt::None => {}
+        Belt::Lap => files.push(format!(
+            "vehicle_geometry/three_wheeler/belts/{seat}_lap.toml"
+        )),
+        Belt::LapShoulder => files.push(format!(
+            "vehicle_geometry/three_wheeler/belts/{seat}_lap_shoulder.toml"
+        )),
+    }
+    files
+}
+
 /// Where the occupant sits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Seat {
@@ -324,21 +348,30 @@ impl OccupantCase {
         n
     }
 
-    /// The data files the case includes, relative to the data root: the seat
-    /// (dummy, interior and contacts) and the belt.
+    /// The data files the case file includes, relative to the data root: a
+    /// driver case the seat (dummy, interior and contacts) and the belt; a
+    /// passenger case, whose dummies are [`OccupantCase::dummies`], the
+    /// shared interior and the contacts between the passenger and the
+    /// driver.
     pub fn includes(&self) -> Vec<String> {
-        let seat = self.seat.file_name();
-        let mut files = vec![format!("cases/common/seat_{seat}.toml")];
-        match self.belt {
-            Belt::None => {}
-            Belt::Lap => files.push(format!(
-                "vehicle_geometry/three_wheeler/belts/{seat}_lap.toml"
-            )),
-            Belt::LapShoulder => files.push(format!(
-                "vehicle_geometry/three_wheeler/belts/{seat}_lap_shoulder.toml"
-            )),
+        match self.seat {
+            Seat::Driver => seat_files(self.seat, self.belt),
+            _ => vec![INTERIOR.to_string(), PASSENGER_DRIVER_CONTACTS.to_string()],
         }
-        files
+    }
+
+    /// The dummies of a passenger case and their files: the passenger
+    /// (unnamed, so its channels and criteria keep their names) and the
+    /// driver in front, in the same belt (the vehicle is the thing tested: a
+    /// belt retrofit fits every seat). A driver case has none.
+    pub fn dummies(&self) -> Vec<(&'static str, Vec<String>)> {
+        match self.seat {
+            Seat::Driver => Vec::new(),
+            seat => vec![
+                ("", seat_files(seat, self.belt)),
+                (DRIVER, seat_files(Seat::Driver, self.belt)),
+            ],
+        }
     }
 
     /// The case file. `root` is the data root (the folder holding `cases/`
@@ -355,12 +388,22 @@ impl OccupantCase {
             self.seat.arg(),
             self.belt.arg()
         );
-        let includes: Vec<String> = self
-            .includes()
-            .iter()
-            .map(|f| format!("\"{root}/{f}\""))
-            .collect();
-        let _ = writeln!(t, "include = [{}]\n", includes.join(", "));
+        let quoted = |files: &[String]| -> String {
+            let q: Vec<String> = files.iter().map(|f| format!("\"{root}/{f}\"")).collect();
+            q.join(", ")
+        };
+        let _ = writeln!(t, "include = [{}]\n", quoted(&self.includes()));
+        for (name, files) in self.dummies() {
+            let _ = match name {
+                "" => writeln!(t, "[[dummy]]  # the passenger\ninclude = [{}]\n", quoted(&files)),
+                _ => writeln!(
+                    t,
+                    "[[dummy]]  # ahead of the partition, belt: {}\nname = \"{name}\"\ninclude = [{}]\n",
+                    self.belt.arg(),
+                    quoted(&files)
+                ),
+            };
+        }
         let _ = writeln!(
             t,
             "[simulation]\nend_time = {:?}\ntime_step = {:?}  # {TIME_STEP_NOTE}\n{}\n",

@@ -84,16 +84,66 @@ fn err(what: &str) -> impl Fn(crate::criteria::CriteriaError) -> String + '_ {
     move |e| format!("{what}: {e}")
 }
 
-/// Computes the results from the channels of a run.
+/// The sensor every dummy has; a channel `<name>.head_ax` marks a dummy `<name>`.
+const HEAD: &str = "head";
+
+/// The channels of one dummy: `prefix` is "" for the case's occupant, else
+/// `<dummy>.`.
+struct Dummy<'a> {
+    t: &'a Table<'a>,
+    prefix: &'a str,
+}
+
+impl Dummy<'_> {
+    fn signal(&self, name: &str) -> Result<Signal, String> {
+        self.t.signal(&format!("{}{name}", self.prefix))
+    }
+    fn filtered(&self, name: &str, cfc: Cfc) -> Result<Signal, String> {
+        self.t.filtered(&format!("{}{name}", self.prefix), cfc)
+    }
+}
+
+/// The names of the other dummies of a run (`[[dummy]]` tables), in channel order.
+fn other_dummies(channels: &Channels) -> Vec<String> {
+    let head = format!(".{HEAD}_ax (");
+    channels
+        .names
+        .iter()
+        .filter_map(|n| n.find(&head).map(|k| n[..k].to_string()))
+        .collect()
+}
+
+/// Computes the results from the channels of a run: the occupant's rows and
+/// plots, then the rows of every other dummy (named `<dummy> <criterion>`),
+/// then the run's energy balance.
 pub fn evaluate(channels: &Channels) -> Result<Results, String> {
     let t = Table(channels);
+    let others = other_dummies(channels);
+    let mut results = evaluate_dummy(&t, "", &others)?;
+    for d in &others {
+        let prefix = format!("{d}.");
+        let theirs =
+            evaluate_dummy(&t, &prefix, &others).map_err(|e| format!("dummy '{d}': {e}"))?;
+        results.rows.extend(theirs.rows.into_iter().map(|mut row| {
+            row.criterion = format!("{d} {}", row.criterion);
+            row
+        }));
+    }
+    results.rows.push(energy_balance(&t)?);
+    Ok(results)
+}
+
+/// The results of the dummy whose channels start with `prefix`; a belt
+/// channel of one of the `others` is theirs, not the occupant's.
+fn evaluate_dummy(t: &Table, prefix: &str, others: &[String]) -> Result<Results, String> {
+    let d = Dummy { t, prefix };
     let accel = |name: &str, cfc: Cfc| -> Result<Signal, String> {
-        let c = |a: &str| Ok::<_, String>(t.filtered(&format!("{name}_{a}"), cfc)?.map(|v| v / G));
+        let c = |a: &str| Ok::<_, String>(d.filtered(&format!("{name}_{a}"), cfc)?.map(|v| v / G));
         Signal::resultant(&[c("ax")?, c("ay")?, c("az")?]).map_err(|e| e.to_string())
     };
     let mut rows = Vec::new();
 
-    let head_g = accel("head", Cfc::C1000)?;
+    let head_g = accel(HEAD, Cfc::C1000)?;
     let hic15 = hic(&head_g, HIC15_WINDOW).map_err(err("HIC15"))?;
     let hic36 = hic(&head_g, HIC36_WINDOW).map_err(err("HIC36"))?;
     rows.push(
@@ -142,7 +192,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         )
         .window(chest_3ms.t_start, chest_3ms.t_end),
     );
-    let chest_deflection_mm = t
+    let chest_deflection_mm = d
         .filtered("chest_deflection", Cfc::C180)?
         .map(|d| -1000.0 * d);
     rows.push(scored(
@@ -154,7 +204,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         &rating::CHEST_DEFLECTION,
     ));
 
-    let neck = |a: &str| t.filtered(&format!("upper_neck_{a}"), Cfc::C600);
+    let neck = |a: &str| d.filtered(&format!("upper_neck_{a}"), Cfc::C600);
     let (fx, fz, my) = (neck("fx")?, neck("fz")?, neck("my")?);
     let n = nij(&fx, &fz, &my, NIJ_HYBRID3_50M, HYBRID3_CONDYLE_OFFSET).map_err(err("Nij"))?;
     rows.push(rated(
@@ -188,7 +238,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
     let mut curves = Vec::new();
     let mut knee_kn = Vec::new();
     for (side, s) in [("left", "l"), ("right", "r")] {
-        let fz = t.filtered(&format!("femur_{s}_fz"), Cfc::C600)?;
+        let fz = d.filtered(&format!("femur_{s}_fz"), Cfc::C600)?;
         let f = femur(&fz, DurationMode::Cumulative).map_err(err("femur"))?;
         let p = f.peak_compression;
         rows.push(rated(
@@ -227,7 +277,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
                 .collect(),
         );
         femur_kn.push(compression.map(|v| v / 1000.0));
-        let knee = t.signal(&format!("knee_{side}_contact_f"))?;
+        let knee = d.signal(&format!("knee_{side}_contact_f"))?;
         rows.push(info(
             format!("knee contact force {side}"),
             peak(&knee, |v| v / 1000.0),
@@ -236,7 +286,7 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         ));
         knee_kn.push(knee.map(|v| v / 1000.0));
         for cell in ["upper", "lower"] {
-            let c = |a: &str| t.filtered(&format!("tibia_{cell}_{s}_{a}"), Cfc::C600);
+            let c = |a: &str| d.filtered(&format!("tibia_{cell}_{s}_{a}"), Cfc::C600);
             let fz = c("fz")?;
             let ti = tibia_index_series(&c("mx")?, &c("my")?, &fz, HYBRID3_50M, false)
                 .map_err(err("tibia index"))?;
@@ -269,14 +319,18 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         }
     }
 
+    // The occupant's channels are unprefixed: any other dummy's are not theirs.
+    let mine =
+        |n: &&str| !prefix.is_empty() || others.iter().all(|o| !n.starts_with(&format!("{o}.")));
     let mut belt_kn = Vec::new();
-    for name in channels
-        .names
-        .iter()
-        .filter_map(|n| n.strip_suffix("_force (N)"))
-        .filter(|n| n.contains("_seg"))
+    for name in
+        t.0.names
+            .iter()
+            .filter_map(|n| n.strip_prefix(prefix)?.strip_suffix("_force (N)"))
+            .filter(|n| n.contains("_seg"))
+            .filter(mine)
     {
-        let f = t.signal(&format!("{name}_force"))?.map(|v| v / 1000.0);
+        let f = d.signal(&format!("{name}_force"))?.map(|v| v / 1000.0);
         rows.push(rated(
             format!("belt force {name}"),
             peak(&f, |v| v),
@@ -289,19 +343,20 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         ));
         belt_kn.push((name.to_string(), f));
     }
-    let payout_mm = channels
-        .names
-        .iter()
-        .filter_map(|n| n.strip_suffix("_payout (m)"))
-        .map(|n| {
-            Ok((
-                n.to_string(),
-                t.signal(&format!("{n}_payout"))?.map(|v| v * 1000.0),
-            ))
-        })
-        .collect::<Result<Vec<_>, String>>()?;
+    let payout_mm =
+        t.0.names
+            .iter()
+            .filter_map(|n| n.strip_prefix(prefix)?.strip_suffix("_payout (m)"))
+            .filter(mine)
+            .map(|n| {
+                Ok((
+                    n.to_string(),
+                    d.signal(&format!("{n}_payout"))?.map(|v| v * 1000.0),
+                ))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
 
-    let x = t.signal("head_cg_x")?;
+    let x = d.signal("head_cg_x")?;
     let (head_excursion_m, at) = peak(&x, |v| v - x.values[0]);
     rows.push(info(
         "head forward excursion".into(),
@@ -309,7 +364,6 @@ pub fn evaluate(channels: &Channels) -> Result<Results, String> {
         "mm",
         "head CG travel toward the front, vehicle frame",
     ));
-    rows.push(energy_balance(&t)?);
 
     Ok(Results {
         rows,

@@ -1,9 +1,11 @@
 //! Reading a case: parse each file, pull in its includes, apply its overrides.
 
 use super::error::ModelError;
+use super::prefix;
 use super::types::*;
 use super::validate::validate;
-use std::path::Path;
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
 
 /// Deepest include nesting accepted (guards against include cycles).
 const MAX_INCLUDE_DEPTH: usize = 16;
@@ -11,7 +13,11 @@ const MAX_INCLUDE_DEPTH: usize = 16;
 /// Reads a case file with everything it includes, applies overrides and
 /// validates every number. The result has no includes or overrides left.
 pub fn load_case(path: &Path) -> Result<CaseFile, ModelError> {
-    let case = load_file(path, 0)?;
+    let mut scope = Scope {
+        seen: HashSet::new(),
+        shared: None,
+    };
+    let case = load_file(path, 0, &mut scope)?;
     validate(&case)?;
     Ok(case)
 }
@@ -28,7 +34,15 @@ pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, Model
     })
 }
 
-fn load_file(path: &Path, depth: usize) -> Result<CaseFile, ModelError> {
+/// The files loaded so far in the case's own scope or in one dummy's.
+struct Scope<'a> {
+    /// Canonical paths loaded in this scope: each is loaded once.
+    seen: HashSet<PathBuf>,
+    /// In a dummy's scope, the case's own files: shared, not loaded again.
+    shared: Option<&'a HashSet<PathBuf>>,
+}
+
+fn load_file(path: &Path, depth: usize, scope: &mut Scope) -> Result<CaseFile, ModelError> {
     if depth > MAX_INCLUDE_DEPTH {
         return Err(ModelError::invalid(
             path,
@@ -37,22 +51,99 @@ fn load_file(path: &Path, depth: usize) -> Result<CaseFile, ModelError> {
             "includes nested too deep (an include cycle?)",
         ));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
+    let io = |e: std::io::Error| ModelError::Io {
         file: path.to_path_buf(),
         reason: e.to_string(),
-    })?;
+    };
+    let key = std::fs::canonicalize(path).map_err(io)?;
+    if scope.shared.is_some_and(|s| s.contains(&key)) || !scope.seen.insert(key) {
+        return Ok(CaseFile::default());
+    }
+    let text = std::fs::read_to_string(path).map_err(io)?;
     let mut own: CaseFile = toml::from_str(&text).map_err(|e| parse_error(path, &text, &e))?;
     tag_file(&mut own, path);
     let dir = path.parent().unwrap_or(Path::new("."));
     let mut merged = CaseFile::default();
     for inc in std::mem::take(&mut own.include) {
-        let included = load_file(&dir.join(&inc), depth + 1)?;
+        let included = load_file(&dir.join(&inc), depth + 1, scope)?;
         merge(&mut merged, included)?;
+    }
+    let dummies = std::mem::take(&mut own.dummies);
+    if !dummies.is_empty() && (depth > 0 || scope.shared.is_some()) {
+        return Err(ModelError::invalid(
+            path,
+            "dummy",
+            &dummies[0].name,
+            "[[dummy]] tables belong in the case file, not in a file it includes",
+        ));
+    }
+    if dummies.iter().filter(|d| d.name.is_empty()).count() > 1 {
+        return Err(ModelError::invalid(
+            path,
+            "dummy.name",
+            "",
+            "only one dummy of a case may go without a name",
+        ));
+    }
+    for d in &dummies {
+        let part = load_dummy(d, dir, depth, &scope.seen, path)?;
+        merge(&mut merged, part)?;
     }
     let overrides = std::mem::take(&mut own.overrides);
     merge(&mut merged, own)?;
+    prefix::check_collisions(&merged, &dummies, path)?;
     apply_overrides(&mut merged, &overrides, path)?;
     Ok(merged)
+}
+
+/// Loads one `[[dummy]]` of the case file `file` (its includes relative to
+/// `dir`), skipping the case's `shared` files, and prefixes its names.
+fn load_dummy(
+    d: &Dummy,
+    dir: &Path,
+    depth: usize,
+    shared: &HashSet<PathBuf>,
+    file: &Path,
+) -> Result<CaseFile, ModelError> {
+    let field = format!("dummy '{}'", d.name);
+    let valid = |c: char| c.is_ascii_alphanumeric() || c == '_' || c == '-';
+    if !d.name.chars().all(valid) {
+        return Err(ModelError::invalid(
+            file,
+            "dummy.name",
+            &d.name,
+            "a dummy's name is letters, digits, '_' or '-'",
+        ));
+    }
+    let mut scope = Scope {
+        seen: HashSet::new(),
+        shared: Some(shared),
+    };
+    let mut part = CaseFile::default();
+    for inc in &d.include {
+        let included = load_file(&dir.join(inc), depth + 1, &mut scope)?;
+        merge(&mut part, included)?;
+    }
+    if let Some(s) = &part.simulation {
+        return Err(ModelError::invalid(
+            &s.file,
+            format!("{field} simulation"),
+            "[simulation]",
+            "a dummy's files may not set the run control; the case file does",
+        ));
+    }
+    if part.pulse.is_some() {
+        return Err(ModelError::invalid(
+            file,
+            format!("{field} pulse"),
+            "[pulse]",
+            "a dummy's files may not set the vehicle's pulse; the case file does",
+        ));
+    }
+    if !d.name.is_empty() {
+        prefix::rename(&mut part, &d.name);
+    }
+    Ok(part)
 }
 
 /// One-line message from a TOML error: the line number and the reason.

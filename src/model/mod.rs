@@ -6,6 +6,7 @@
 
 mod error;
 mod load;
+mod prefix;
 mod schema;
 mod types;
 mod validate;

@@ -13,9 +13,13 @@ pub type Vec3 = [f64; 3];
 #[derive(Debug, Clone, Default, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CaseFile {
-    /// Files to merge in, relative to this file.
+    /// Files to merge in, relative to this file. A file is loaded once per
+    /// case; one the case loads outside its dummies is shared by them.
     #[serde(default)]
     pub include: Vec<PathBuf>,
+    /// More dummies (case file only): each one's files loaded under its name.
+    #[serde(default, rename = "dummy")]
+    pub dummies: Vec<Dummy>,
     /// Run control; only one file of a case may set it.
     pub simulation: Option<Simulation>,
     /// Vehicle crash pulse applied as an inertial field (occupant cases).
@@ -40,6 +44,23 @@ pub struct CaseFile {
     #[serde(default, rename = "override")]
     #[schemars(schema_with = "super::schema::overrides")]
     pub overrides: toml::Table,
+}
+
+/// A dummy of a multi-occupant case: the files in `include` are loaded on
+/// their own, skipping the files the case file's own `include` loads (the
+/// shared vehicle). With a `name`, every name they define (bodies,
+/// ellipsoids, joints, surfaces, characteristics, contacts, sensors, belts)
+/// and every reference to such a name becomes `<name>.<original>`; names
+/// they use but do not define (the vehicle's surfaces) stay. One dummy of a
+/// case may go without a name: its names stay as written.
+#[derive(Debug, Clone, Deserialize, Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Dummy {
+    /// The prefix: letters, digits, `_` or `-` (empty: names kept).
+    #[serde(default)]
+    pub name: String,
+    /// The dummy's files (its seat, its belt), relative to the case file.
+    pub include: Vec<PathBuf>,
 }
 
 /// Run control.
@@ -248,7 +269,9 @@ pub struct Joint {
     /// The two axes of a universal joint.
     pub axes: Option<[Vec3; 2]>,
     /// Initial joint coordinates: angle (rad) or translation (m) per degree of
-    /// freedom; rotation vector (rad) for spherical; for free, [x, y, z] displacement.
+    /// freedom; rotation vector (rad) for spherical; for free, [x, y, z]
+    /// displacement (m), optionally followed by a rotation vector [rx, ry, rz]
+    /// (rad, world axes, about the joint centre).
     #[serde(default)]
     pub initial: Vec<f64>,
     /// Initial joint rates (rad/s or m/s); angular velocity for spherical.
