@@ -185,15 +185,26 @@ fn sled_head_excursion_lap_shoulder_below_lap_below_unbelted() {
     assert!(lap < 0.85, "lap {lap} m");
 }
 
-/// Every 30 km/h seat × belt case runs to the end, closes its energy account
-/// within 1 % of the work the crash pulse put in, and writes its whole report.
+/// The driver's and the centre passenger's seat × belt cases (the centre
+/// passenger behind the driver: two dummies) at 30 km/h run to the end,
+/// close their energy account within 1 % of the work the crash pulse put in,
+/// and write the whole report.
 #[test]
+fn driver_and_centre_cases_close_the_energy_balance_and_write_the_report() {
+    closes_the_energy_balance(&[Seat::Driver, Seat::PassengerCentre]);
+}
+
+/// All twelve seat × belt cases, as above (about 3 min on one core:
+/// `cargo test --release --test occupant -- --ignored`).
+#[test]
+#[ignore]
 fn every_case_closes_the_energy_balance_and_writes_the_report() {
+    closes_the_energy_balance(&Seat::ALL);
+}
+
+fn closes_the_energy_balance(seats: &[Seat]) {
     let dir = tempfile::tempdir().unwrap();
-    for (seat, belt) in Seat::ALL
-        .into_iter()
-        .flat_map(|s| Belt::ALL.map(|b| (s, b)))
-    {
+    for (seat, belt) in seats.iter().flat_map(|&s| Belt::ALL.map(|b| (s, b))) {
         let case = OccupantCase::new(30.0, seat, belt);
         let out = dir.path().join(case.name());
         let report = run_and_report(&case, Path::new(ROOT), &out).expect("runs");
@@ -221,6 +232,19 @@ fn every_case_closes_the_energy_balance_and_writes_the_report() {
             "{belt:?}: balance {worst} J of {put_in} J"
         );
         assert_eq!(report.results.belt_kn.is_empty(), belt == Belt::None);
+        // A passenger case rates the driver ahead too.
+        for criterion in [
+            "driver HIC15",
+            "driver femur force left",
+            "driver tibia index upper right",
+        ] {
+            let rated = report.rows.iter().any(|r| r.criterion == criterion);
+            assert_eq!(
+                rated,
+                seat != Seat::Driver,
+                "{seat:?} {belt:?}: {criterion}"
+            );
+        }
     }
 }
 
