@@ -1,6 +1,7 @@
 //! Occupant rigid-wall cases: the three-wheeler hits a rigid wall and the
-//! seated Hybrid III 50th (driver or one of the rear passengers) is thrown
-//! into the interior, unbelted or in a retrofitted lap or lap + shoulder belt
+//! seated Hybrid III 50th (driver or one of the rear passengers, with the
+//! driver ahead of them) is thrown into the interior, unbelted or in a
+//! retrofitted lap or lap + shoulder belt
 //! (Mukherjee, Mohan & Gawade 2007). The run is in the vehicle frame: the crash pulse
 //! is a uniform inertial field (DESIGN.md §5).
 //!
