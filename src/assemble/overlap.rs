@@ -1,6 +1,7 @@
-//! Two dummies must not start inside each other: every ellipsoid of one
-//! body tree is checked against every ellipsoid of the others at the start
-//! pose.
+//! Two dummies must not start inside each other: at the start pose, every
+//! ellipsoid of a named dummy (`[[dummy]]`, its bodies `<name>.…`) is
+//! checked against every ellipsoid of the other body trees. Free bodies of
+//! a test rig that are not dummies may overlap (a belt's hanging masses).
 
 use crate::contact::geometry::{ellipsoid_ellipsoid, Ellipsoid};
 use crate::contact::set::{ContactModel, Frame, Shape};
@@ -14,15 +15,24 @@ use std::path::Path;
 /// placement is wrong.
 pub const START_OVERLAP_TOLERANCE: f64 = 0.005;
 
-/// Fails when an ellipsoid of one body tree (a dummy) starts deeper than
-/// [`START_OVERLAP_TOLERANCE`] in one of another tree; the error names both
-/// bodies and ellipsoids.
+/// Fails when an ellipsoid of a named dummy starts deeper than
+/// [`START_OVERLAP_TOLERANCE`] in one of another body tree, or one of
+/// another tree in it; the error names both bodies and ellipsoids.
 pub fn check(
     case: &CaseFile,
     model: &Model,
     contact: &ContactModel,
     start: &Data,
 ) -> Result<(), ModelError> {
+    let named = |b: usize| {
+        let name = &model.bodies[b].name;
+        case.dummies.iter().any(|d| {
+            !d.name.is_empty()
+                && name
+                    .strip_prefix(d.name.as_str())
+                    .is_some_and(|r| r.starts_with('.'))
+        })
+    };
     let root = |mut b: usize| {
         while let Some(p) = model.bodies[b].parent {
             b = p;
@@ -42,7 +52,7 @@ pub fn check(
         .collect();
     for (i, (ka, a, ea)) in ellipsoids.iter().enumerate() {
         for (kb, b, eb) in &ellipsoids[i + 1..] {
-            if root(*a) == root(*b) {
+            if root(*a) == root(*b) || !(named(*a) || named(*b)) {
                 continue;
             }
             let Some(c) = ellipsoid_ellipsoid(ea, eb) else {

@@ -11,7 +11,8 @@ use std::path::{Path, PathBuf};
 const MAX_INCLUDE_DEPTH: usize = 16;
 
 /// Reads a case file with everything it includes, applies overrides and
-/// validates every number. The result has no includes or overrides left.
+/// validates every number. The result has no includes or overrides left;
+/// its `dummies` keep only their names.
 pub fn load_case(path: &Path) -> Result<CaseFile, ModelError> {
     let mut scope = Scope {
         seen: HashSet::new(),
@@ -93,6 +94,14 @@ fn load_file(path: &Path, depth: usize, scope: &mut Scope) -> Result<CaseFile, M
     merge(&mut merged, own)?;
     prefix::check_collisions(&merged, &dummies, path)?;
     apply_overrides(&mut merged, &overrides, path)?;
+    // The loaded case keeps the dummies' names (their files are merged in).
+    merged.dummies = dummies
+        .into_iter()
+        .map(|d| Dummy {
+            include: Vec::new(),
+            ..d
+        })
+        .collect();
     Ok(merged)
 }
 
