@@ -156,12 +156,13 @@ fn the_pedestrian_stands_at_first_contact() {
 
 /// Issue 12: each seated occupant starts with its weight on the seat and
 /// floor (and, for the driver, the arms on the handlebar), within 3 %:
-/// measured 0.1–1.4 % (the shoulder belt's pull adds to the seat load).
+/// measured 0.1–1.4 % (the shoulder belt's pull adds to the seat load). A
+/// passenger case holds the driver too: the supports carry both.
 #[test]
 fn every_occupant_sits_at_rest_before_the_pulse() {
-    let weight = mass("cases/occupant/occupant_driver_none_30.toml") * G;
     for entry in std::fs::read_dir("cases/occupant").unwrap() {
         let path = entry.unwrap().path();
+        let weight = mass(path.to_str().unwrap()) * G;
         let c = run_file(path.to_str().unwrap(), 1e-4);
         let support: f64 = c
             .names
