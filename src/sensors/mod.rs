@@ -8,8 +8,8 @@ use crate::dynamics::joint::quat;
 use crate::dynamics::model::BodyId;
 use crate::dynamics::spatial::{bottom, point_acceleration, point_velocity, top};
 use crate::dynamics::{Data, JointType, Model, State};
-use crate::motion::{KinematicBody, Pulse};
 use crate::motion::cab::CabSample;
+use crate::motion::{KinematicBody, Pulse};
 use crate::restraint::BeltState;
 use nalgebra::{Isometry3, Point3, Vector3};
 
