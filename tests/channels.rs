@@ -261,6 +261,7 @@ fn filtered_channels_are_the_cfc_filter_of_the_raw_ones() {
             })
             .collect(),
         settled: None,
+        peaks: Default::default(),
     };
     let mut one = list.clone();
     one.channels = vec![list.channels[0].clone(), list.channels[1].clone()];
