@@ -170,11 +170,13 @@ fn prefix_collisions_are_errors() {
     let taken = write(
         dir.path(),
         "taken.toml",
-        &two_dummies("[[sensor]]\nname = \"driver.head\"\nkind = \"position\"\nbody = \"head\"\n"),
+        &two_dummies(
+            "[[characteristic]]\nname = \"driver.head_skin\"\nstiffness = 1e5\nmax_deflection = 0.01\n",
+        ),
     );
     let e = load_case(&taken).unwrap_err().to_string();
     assert!(
-        e.contains("dummy.name") && e.contains("driver.head") && e.contains("collides"),
+        e.contains("dummy.name") && e.contains("driver.head_skin") && e.contains("collides"),
         "{e}"
     );
     let unnamed = write(

@@ -47,8 +47,9 @@ fn one_line_error(toml: &str, files: &[(&str, &str)], needles: &[&str]) {
     }
 }
 
-/// 1000 s at 100 kHz output: 1e8 rows of the head drop's 13 columns are
-/// 1e8 × (13 × 8 + 24) B = 11.92 GiB, over the 8 GiB limit; refused before
+/// 1000 s at 100 kHz output: 1e8 rows of the head drop's 14 columns (time,
+/// acceleration and its resultant, ...) are 1e8 × (14 × 8 + 24) B =
+/// 12.67 GiB, over the 8 GiB limit; refused before
 /// the run, with the size. `--force` skips the check: the run then starts
 /// (and here stops at t = 0 on a head placed wholly below the plate).
 #[test]
@@ -60,8 +61,8 @@ fn output_larger_than_the_memory_limit_is_refused_unless_forced() {
         &[],
         &[
             "simulation.output_rate = 100000.0",
-            "1.0000e8 rows of 13 columns",
-            "11.921 GiB",
+            "1.0000e8 rows of 14 columns",
+            "12.666 GiB",
             "8 GiB limit",
             "--force",
         ],
@@ -71,7 +72,7 @@ fn output_larger_than_the_memory_limit_is_refused_unless_forced() {
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("starts wholly behind the plane"), "{err}");
     // Just under the limit (1e8 rows of 10 columns would be 9.7 GiB; 6e7 of
-    // 13 are 7.15 GiB) the check passes: it is the size, not the duration.
+    // 14 are 7.60 GiB) the check passes: it is the size, not the duration.
     let under = head_drop().replace("end_time = 0.05", "end_time = 6000.0");
     let under = under.replace("[0.0, 0.0, 0.4760]", "[0.0, 0.0, -0.5]");
     let (out, err) = run(&under, &[], &[]);

@@ -5,7 +5,7 @@
 //! belt forces, plus the head's forward excursion. Limits: FMVSS 208 and the
 //! Euro NCAP AOP sliding scales (src/criteria).
 
-use super::results::{info, peak, rated, Table};
+use super::results::{bric_row, info, peak, rated, Table};
 use crate::criteria::exceedance::{level_held_for, DurationMode};
 use crate::criteria::femur::{euro_ncap_corridor, femur, FMVSS208_FEMUR_LIMIT};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
@@ -179,6 +179,8 @@ fn evaluate_dummy(t: &Table, prefix: &str, others: &[String]) -> Result<Results,
         )
         .window(head_3ms.t_start, head_3ms.t_end),
     );
+    let w = |a: &str| d.filtered(&format!("{HEAD}_{a}"), Cfc::C60);
+    rows.push(bric_row(&[w("avx")?, w("avy")?, w("avz")?])?);
 
     let chest_g = accel("chest", Cfc::C180)?;
     let chest_3ms = clip(&chest_g, 0.003, DurationMode::Cumulative).map_err(err("chest 3 ms"))?;

@@ -6,7 +6,7 @@
 //! compression, shear and bending apart (`criteria::load_cell`).
 
 use super::pedestrian::G;
-use super::results::{first_contacts, info, peak, rated, Table};
+use super::results::{bric_row, first_contacts, info, peak, rated, Table};
 use crate::criteria::hic::{HIC15_WINDOW, HIC36_WINDOW};
 use crate::criteria::legform::EEVC_WG17_HIGHER;
 use crate::criteria::load_cell::Components;
@@ -110,6 +110,8 @@ pub fn evaluate(
         "g",
         "no pedestrian limit: UN GTR 9 and Euro NCAP PTP judge the head by HIC15",
     ));
+    let w = |a: &str| t.filtered(&format!("head_{a}"), Cfc::C60);
+    rows.push(bric_row(&[w("avx")?, w("avy")?, w("avz")?])?);
     rows.push(head_impact(&t, &events, &vehicle_speed)?);
     let mut legs = Legs::default();
     for side in ["left", "right"] {

@@ -1,6 +1,7 @@
 //! What every case report shares: a summary row, channel access by sensor
 //! name, peaks and limit checks.
 
+use crate::criteria::bric::{bric, TAKHOUNTS_2013};
 use crate::report::SummaryRow;
 use crate::signal::{Cfc, CfcFilter, Signal};
 use crate::simulate::Channels;
@@ -103,6 +104,29 @@ pub fn verdict(value: f64, limit: f64) -> &'static str {
 /// A row with a value and a note but no limit (a quantity the protocol sets none for).
 pub fn info(criterion: String, (value, t): (f64, f64), unit: &str, note: &str) -> SummaryRow {
     SummaryRow::new(&criterion, value, unit).time(t).note(note)
+}
+
+/// The BrIC row of a head's angular velocities `w` (ωx, ωy, ωz in head
+/// axes, rad/s, filtered at CFC 60), at the time of its largest component
+/// ratio. No regulation sets a BrIC limit, so the row has none; its note
+/// gives the peaks and the critical values (Takhounts et al. 2013).
+pub fn bric_row(w: &[Signal; 3]) -> Result<SummaryRow, String> {
+    let b = bric(w, TAKHOUNTS_2013).map_err(|e| format!("BrIC: {e}"))?;
+    let ratio = |k: usize| b.peaks[k].value / TAKHOUNTS_2013[k];
+    let top = (0..3)
+        .max_by(|&i, &j| ratio(i).total_cmp(&ratio(j)))
+        .unwrap_or(0);
+    let [x, y, z] = b.peaks.map(|p| p.value);
+    let [cx, cy, cz] = TAKHOUNTS_2013;
+    Ok(info(
+        "BrIC".into(),
+        (b.value, b.peaks[top].time),
+        "",
+        &format!(
+            "peak |ωx|, |ωy|, |ωz| {x:.1}, {y:.1}, {z:.1} rad/s (CFC 60) against the critical \
+             {cx}, {cy}, {cz} rad/s of Takhounts et al. 2013; no regulation sets a limit"
+        ),
+    ))
 }
 
 /// Largest energy balance error a run may have, as a fraction of the

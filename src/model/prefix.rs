@@ -168,7 +168,9 @@ fn namespace(kind: &str) -> &str {
 /// the case already has); the error names both files.
 pub fn check_collisions(case: &CaseFile, dummies: &[Dummy], file: &Path) -> Result<(), ModelError> {
     let mut seen: HashMap<(&str, &str), (&str, &Path)> = HashMap::new();
-    for (kind, name, at) in defined(case) {
+    // Sensors may share a name (an accelerometer and an angular-rate sensor
+    // at one place); the assembly refuses a channel column given twice.
+    for (kind, name, at) in defined(case).into_iter().filter(|d| d.0 != "sensor") {
         let prefixed = dummies.iter().any(|d| {
             !d.name.is_empty()
                 && name
