@@ -10,44 +10,21 @@ mod rollover_common;
 use injury_sim::vehicle::body::{orientation, Loading, Plant, State};
 use injury_sim::vehicle::data::Wheel;
 use injury_sim::vehicle::impact::SideImpact;
-use injury_sim::vehicle::run::{rk4, simulate_from, Run, RunOptions};
+use injury_sim::vehicle::run::rk4;
 use injury_sim::vehicle::steer::Program;
-use injury_sim::vehicle::{DynamicsFile, Manoeuvre, SteerScale, Vehicle};
+use injury_sim::vehicle::{Manoeuvre, SteerScale, Vehicle};
 use nalgebra::Vector3;
-use rollover_common::{dynamics_file, hinged, tip_distance, tipping_axis, tipping_energy, G};
+use rollover_common::{
+    coast, dynamics_file, hinged, tip_distance, tipping_axis, tipping_energy, G,
+};
 
 const STEP: f64 = 5e-4;
 /// The pulse starts here, s.
 const START: f64 = 0.1;
 
-/// Runs `v` from `y` under `impact` and `loading` for up to `end` s (no
-/// body contacts), the controller off.
-fn run(f: &DynamicsFile, v: &Vehicle, loading: Loading, y: State, end: f64) -> Run {
-    let plant = Plant {
-        vehicle: v,
-        loading,
-        target_speed: None,
-        body: None,
-    };
-    let mut data = f.manoeuvres.clone();
-    data.j_turn_end_s = end;
-    let scale = SteerScale {
-        sis_steer_deg: 1.0,
-        a_deg: 0.0,
-    };
-    let program = Program::new(Manoeuvre::Straight, &data, scale, -1.0);
-    let options = RunOptions {
-        step_s: STEP,
-        record_interval_s: None,
-        stop_at_lift: false,
-    };
-    simulate_from(&plant, program, (0.0, y), options, "impact").unwrap()
-}
-
 /// At rest on the level road under a pulse of `dv` (m/s), `duration` s at
 /// `height` m, brakes `brake`: the lifted wheel and whether it capsized.
 fn at_rest(
-    f: &DynamicsFile,
     v: &Vehicle,
     (dv, duration, height): (f64, f64, f64),
     brake: f64,
@@ -59,7 +36,7 @@ fn at_rest(
     };
     let mut y = State::zeros();
     (y[2], y[3]) = (v.cg_height_m, 1.0);
-    let r = run(f, v, loading, y, 5.0);
+    let r = coast(v, loading, y, 5.0, STEP, None);
     (
         r.lift.map(|l| l.wheel),
         r.outcome.is_some_and(|o| o.capsized()),
@@ -137,7 +114,7 @@ fn a_free_body_gains_exactly_the_velocity_change_and_the_levers_angular_impulse(
 
 #[test]
 fn on_the_rigid_hinged_vehicle_the_capsizing_pulse_is_the_energy_closed_form() {
-    let (f, v) = hinged(0);
+    let (_, v) = hinged(0);
     for (duration, height) in [(0.02, v.cg_height_m), (0.05, v.cg_height_m), (0.05, 0.9)] {
         let (dv, eps) = closed_form(&v, height, duration);
         // Second order in ε left out, and 1 % for the hinge itself (its
@@ -145,8 +122,8 @@ fn on_the_rigid_hinged_vehicle_the_capsizing_pulse_is_the_energy_closed_form() {
         // their force).
         let tol = eps * eps + 0.01;
         for sign in [1.0, -1.0] {
-            let below = at_rest(&f, &v, (sign * dv * (1.0 - tol), duration, height), 2.0);
-            let above = at_rest(&f, &v, (sign * dv * (1.0 + tol), duration, height), 2.0);
+            let below = at_rest(&v, (sign * dv * (1.0 - tol), duration, height), 2.0);
+            let above = at_rest(&v, (sign * dv * (1.0 + tol), duration, height), 2.0);
             eprintln!(
                 "T {duration} s at {height} m: ΔV* {:.3} m/s ± {:.1} %: {below:?} {above:?}",
                 sign * dv,
@@ -174,8 +151,8 @@ fn the_compliant_sliding_vehicle_capsizes_within_a_factor_of_two_of_the_closed_f
     let v = Vehicle::new(&f, 0, f.tuning()).unwrap();
     let (duration, height) = (0.1, v.cg_height_m);
     let (dv, _) = closed_form(&v, height, duration);
-    let small = at_rest(&f, &v, (0.5 * dv, duration, height), 0.0);
-    let large = at_rest(&f, &v, (2.0 * dv, duration, height), 0.0);
+    let small = at_rest(&v, (0.5 * dv, duration, height), 0.0);
+    let large = at_rest(&v, (2.0 * dv, duration, height), 0.0);
     eprintln!("ΔV* {dv:.3} m/s: half {small:?}, double {large:?}");
     assert!(!small.1);
     assert_eq!(large, (Some(Wheel::RearRight), true));
