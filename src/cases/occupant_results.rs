@@ -216,7 +216,10 @@ fn evaluate_dummy(t: &Table, prefix: &str, others: &[String]) -> Result<Results,
         (1.0, "FMVSS 208 S6.6(a), Hybrid III 50th intercepts"),
         "FMVSS 208",
     ));
-    let (tension, compression) = neck_axial_peaks(&fz).map_err(err("neck"))?;
+    // The peaks are read at the force channels' own class, CFC 1000 (SAE
+    // J211); CFC 600 is for Nij only (FMVSS 208 S6.6(a)(1)), as in `criteria`.
+    let fz_1000 = d.filtered("neck_upper_fz", Cfc::C1000)?;
+    let (tension, compression) = neck_axial_peaks(&fz_1000).map_err(err("neck"))?;
     rows.push(rated(
         "neck tension".into(),
         (tension.value / 1000.0, tension.time),
