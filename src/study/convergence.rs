@@ -13,6 +13,7 @@ use super::base::Value;
 use super::plan::Run;
 use super::spec::{Spec, Target};
 use super::table::Results;
+use crate::cases::plausibility::PLAUSIBILITY;
 use crate::cases::results::ENERGY_BALANCE;
 use crate::report::write_atomically;
 use std::path::Path;
@@ -65,6 +66,7 @@ pub fn compare(spec: &Spec, plan: &[Run], results: &Results) -> (Vec<Group>, Vec
         .filter(|c| {
             !c.starts_with("first contact")
                 && !c.starts_with(ENERGY_BALANCE)
+                && !c.starts_with(PLAUSIBILITY)
                 && !matches!(unit(c), "s" | "ms")
         })
         .collect();
