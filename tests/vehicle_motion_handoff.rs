@@ -140,6 +140,11 @@ fn a_body_let_go_in_a_turning_cab_flies_straight_in_the_world() {
     // The spiral is not a circle: 1 s out, the CG is √(1 + (Ω t)²)·r0 from the axis.
     let r_end = marker(&c, "m0", k).xy().norm();
     assert!((r_end - 0.5 * 5f64.sqrt()).abs() < 2e-4, "radius {r_end}");
+    // No force acts on it, only the frame's loads (up to Ω²r ≈ 4.5 m/s²
+    // here): the acceleration it feels, which the plausibility check
+    // bounds, stays zero to rounding.
+    let felt = c.peaks.bodies[0].acceleration;
+    assert!(felt < 1e-6, "felt acceleration {felt} m/s²");
 }
 
 fn injury_sim(args: &[&str]) -> std::process::Output {

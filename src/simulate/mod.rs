@@ -109,7 +109,11 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
             failure(t, too_deep(system, &e, what), &channels)
         })?;
         let data = &stepper.data;
-        peaks.step(system, data);
+        let cab = match &system.pulse {
+            Some(Pulse::Cab(c)) => Some(c.at(t)),
+            _ => None,
+        };
+        peaks.step(system, data, cab.as_ref());
         let sample = step % settings.output_every == 0;
         energy.account(system, &state, data, &forces, sample);
         if sample {
@@ -122,10 +126,7 @@ pub fn run_with(system: &System, observer: &mut impl Observer) -> Result<Channel
                 pair_force: &stepper.contact.pair_force,
                 belts: &stepper.belts,
                 gravity: settings.gravity,
-                cab: match &system.pulse {
-                    Some(Pulse::Cab(c)) => Some(c.at(t)),
-                    _ => None,
-                },
+                cab,
             };
             for s in sensors {
                 s.read(&readout, &mut row);

@@ -6,8 +6,9 @@
 use crate::assemble::System;
 use crate::contact::characteristic::ContactLaw;
 use crate::contact::set::{ContactState, Frame, PairPeak};
-use crate::dynamics::spatial::{bottom, point_acceleration};
+use crate::dynamics::spatial::{bottom, point_acceleration, point_velocity};
 use crate::dynamics::Data;
+use crate::motion::cab::CabSample;
 
 /// One contact pair's peaks.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,11 +68,17 @@ impl RunPeaks {
         }
     }
 
-    /// Takes in the bodies' accelerations and joint forces of one step.
-    pub fn step(&mut self, system: &System, data: &Data) {
+    /// Takes in the bodies' accelerations and joint forces of one step; `cab`
+    /// is the turning cab's motion then, whose frame loads are not forces a
+    /// body feels (its transport acceleration is added back).
+    pub fn step(&mut self, system: &System, data: &Data, cab: Option<&CabSample>) {
         for (i, (b, peak)) in system.model.bodies.iter().zip(&mut self.bodies).enumerate() {
             let cg = data.pose[i] * nalgebra::Point3::from(b.cg);
-            let a = point_acceleration(&data.vel[i], &data.acc[i], &cg.coords).norm();
+            let mut a = point_acceleration(&data.vel[i], &data.acc[i], &cg.coords);
+            if let Some(c) = cab {
+                a += c.transport(&cg.coords, &point_velocity(&data.vel[i], &cg.coords));
+            }
+            let a = a.norm();
             peak.acceleration = peak.acceleration.max(a);
             peak.joint_force = peak.joint_force.max(bottom(&data.joint_force[i]).norm());
         }
