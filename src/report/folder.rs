@@ -152,17 +152,16 @@ fn check_replaceable(target: &Path) -> Result<(), FolderError> {
     if !target.is_dir() {
         return Err(FolderError::NotAReport(target.to_path_buf()));
     }
-    let mut entries = std::fs::read_dir(target).map_err(io(target))?.peekable();
-    let empty = entries.peek().is_none();
-    let known = [MARKER]
-        .iter()
-        .chain(&OUTPUTS)
-        .any(|f| target.join(f).exists());
-    let iso_mme = std::fs::read_dir(target)
+    let names: Vec<std::ffi::OsString> = std::fs::read_dir(target)
         .map_err(io(target))?
         .flatten()
-        .any(|e| e.path().extension().is_some_and(|x| x == "mme"));
-    if empty || known || iso_mme {
+        .map(|e| e.file_name())
+        .collect();
+    let ours = |n: &std::ffi::OsString| {
+        let n = n.to_string_lossy();
+        n == MARKER || OUTPUTS.contains(&n.as_ref()) || n.ends_with(".mme")
+    };
+    if names.is_empty() || names.iter().any(ours) {
         Ok(())
     } else {
         Err(FolderError::NotAReport(target.to_path_buf()))
